@@ -1,18 +1,17 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang-14, ASan + UBSan) in their own build
-# directory and runs each for a bounded time; prints executions and coverage.
+# Builds the libFuzzer targets in the instrumented build the sanitizer stage
+# uses (scripts/sanitized_build.sh) and runs each for a bounded time; prints
+# executions and coverage.
 # Exits non-zero when a target finds a crash, a leak, a timeout (2 s, 10 s
-# for code generation) or an out-of-memory input (2 GiB); the input is kept under build-fuzz/artifacts/.
+# for code generation) or an out-of-memory input (2 GiB); the input is kept under build-sanitize/artifacts/.
 # usage: scripts/fuzz.sh [seconds-per-target]
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
-build_dir="${CDPM_FUZZ_BUILD_DIR:-$repo_root/build-fuzz}"
+build_dir="${CDPM_SANITIZE_BUILD_DIR:-$repo_root/build-sanitize}"
 targets=(parse_fuzzer check_fuzzer codegen_fuzzer)
 
-CC=clang-14 CXX=clang++-14 cmake -S "$repo_root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCDPM_BUILD_FUZZERS=ON -DCDPM_BUILD_TESTS=ON -DCDPM_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$build_dir" -j "${CDPM_JOBS:-2}" --target "${targets[@]}"
+CDPM_SANITIZE_BUILD_DIR="$build_dir" "$repo_root/scripts/sanitized_build.sh" "${targets[@]}"
 
 seeds="$build_dir/seeds"
 "$repo_root/tests/fuzz/make_seed_corpus.sh" "$seeds"

@@ -1,18 +1,16 @@
 #!/usr/bin/env bash
 # The sanitizer stage of CI: builds the whole project with AddressSanitizer
-# and UndefinedBehaviorSanitizer (-DCDPM_SANITIZE=ON) in its own build
-# directory and runs every test under them; leaks and undefined behaviour
-# fail the run. Prints how long the build and the tests took.
-# usage: scripts/sanitize.sh [extra cmake arguments]
+# and UndefinedBehaviorSanitizer (scripts/sanitized_build.sh) and runs every
+# test under them; leaks and undefined behaviour fail the run. Prints how long
+# the build and the tests took.
+# usage: scripts/sanitize.sh
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${CDPM_SANITIZE_BUILD_DIR:-$repo_root/build-sanitize}"
 jobs="${CDPM_JOBS:-2}"
 
 started=$SECONDS
-cmake -S "$repo_root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCDPM_SANITIZE=ON \
-  -DCDPM_BUILD_BENCHMARKS=OFF "$@" >/dev/null
-cmake --build "$build_dir" -j "$jobs"
+CDPM_SANITIZE_BUILD_DIR="$build_dir" "$repo_root/scripts/sanitized_build.sh"
 built=$SECONDS
 
 # LLVM keeps some of its global state alive until exit on purpose; those
