@@ -302,7 +302,8 @@ void ModuleEmitter::EmitAssignment(const Assignment& assignment) {
 
 void ModuleEmitter::EmitLoop(const LoopSolve& loop) {
   using Mode = LoopSolve::Mode;
-  const std::size_t n = loop.members.size();
+  const std::size_t values = loop.members.size();  // n for each of loop.columns right-hand sides
+  const std::size_t n = values / loop.columns;
   llvm::Type* d = Double();
   llvm::Value* zero = llvm::ConstantFP::get(d, 0.0);
   if (loop.mode == Mode::Elimination) {
@@ -316,7 +317,7 @@ void ModuleEmitter::EmitLoop(const LoopSolve& loop) {
     cache_.clear();
     return;
   }
-  llvm::Value* vector = EntryAlloca(d, n);
+  llvm::Value* vector = EntryAlloca(d, values);
   llvm::Value* matrix = EntryAlloca(d, n * n);
   llvm::GlobalVariable* guess = nullptr;
   auto guess_at = [&](std::size_t i) { return b_.CreateConstInBoundsGEP2_64(guess->getValueType(), guess, 0, i); };
@@ -340,7 +341,7 @@ void ModuleEmitter::EmitLoop(const LoopSolve& loop) {
     iteration = b_.CreatePHI(b_.getInt32Ty(), 2);
     iteration->addIncoming(b_.getInt32(0), before);
   }
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < values; ++i)
     b_.CreateStore(AsDouble(Emit(loop.vector[i])), b_.CreateConstInBoundsGEP1_64(d, vector, i));
   for (std::size_t k = 0; k < n * n; ++k)
     b_.CreateStore(AsDouble(Emit(loop.matrix[k])), b_.CreateConstInBoundsGEP1_64(d, matrix, k));
@@ -350,18 +351,22 @@ void ModuleEmitter::EmitLoop(const LoopSolve& loop) {
     llvm::BasicBlock* divide = llvm::BasicBlock::Create(context_, "divide", function_);
     b_.CreateCondBr(b_.CreateFCmpOEQ(slope, zero), ReturnBlock(runtime::kModelSingularLoop), divide);
     b_.SetInsertPoint(divide);
-    b_.CreateStore(b_.CreateFDiv(b_.CreateLoad(d, vector), slope), vector);
+    for (std::size_t i = 0; i < values; ++i) {
+      llvm::Value* entry = b_.CreateConstInBoundsGEP1_64(d, vector, i);
+      b_.CreateStore(b_.CreateFDiv(b_.CreateLoad(d, entry), slope), entry);
+    }
   } else {
     llvm::FunctionCallee solve = module_->getOrInsertFunction(
-        kDenseSolveSymbol,
-        llvm::FunctionType::get(b_.getInt32Ty(), {b_.getInt32Ty(), DoublePointer(), DoublePointer()}, false));
-    llvm::Value* status = b_.CreateCall(solve, {b_.getInt32(static_cast<std::uint32_t>(n)), matrix, vector});
+        kDenseSolveSymbol, llvm::FunctionType::get(b_.getInt32Ty(),
+                                                   {b_.getInt32Ty(), b_.getInt32Ty(), DoublePointer(), DoublePointer()}, false));
+    llvm::Value* status = b_.CreateCall(
+        solve, {b_.getInt32(static_cast<std::uint32_t>(n)), b_.getInt32(loop.columns), matrix, vector});
     llvm::BasicBlock* solved = llvm::BasicBlock::Create(context_, "factored", function_);
     b_.CreateCondBr(b_.CreateICmpNE(status, b_.getInt32(0)), ReturnBlock(runtime::kModelSingularLoop), solved);
     b_.SetInsertPoint(solved);
   }
   llvm::Value* converged = b_.getTrue();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < values; ++i) {
     llvm::Value* member = Pointer(loop.members[i]);
     llvm::Value* solution = b_.CreateLoad(d, b_.CreateConstInBoundsGEP1_64(d, vector, i));
     if (loop.mode == Mode::Linear) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -31,6 +32,9 @@ Slot ModelPlan::LeafSlot(const ir::Node& leaf) const {
 namespace {
 
 constexpr std::int64_t kNotAnUnknown = -1;
+// Right-hand sides per factorisation of a loop's sensitivity matrix: bounds
+// the stack the generated solve uses, whatever the number of states.
+constexpr std::size_t kSensitivityColumnsPerSolve = 64;
 
 // A row of the Jacobian or of a total derivative: (variable, derivative), sorted by variable.
 using SparseRow = std::vector<std::pair<std::uint32_t, ExprId>>;
@@ -87,6 +91,10 @@ class Planner {
   LoopSolve PlanLoop(const analysis::EvaluationBlock& block);
   template <typename VariableOf, typename TotalOf>
   SparseRow TotalDerivative(ExprId rhs, VariableOf variable_of, TotalOf total_of);
+  template <typename VariableOf, typename TotalOf>
+  std::vector<SparseRow> LoopTotalDerivatives(const analysis::EvaluationBlock& block, VariableOf variable_of,
+                                              TotalOf total_of);
+  ExprId SensitivityLeaf();
   void EmitJacobianEntries(std::vector<std::tuple<std::uint32_t, std::uint32_t, ExprId, ExprId>> entries);
 
   const AnalysedModel& analysed_;
@@ -281,10 +289,10 @@ void Planner::EmitJacobianEntries(std::vector<std::tuple<std::uint32_t, std::uin
   pattern.column_starts.assign(n() + 1, 0);
   for (const auto& [column, row, value, cj_term] : entries) {
     ++pattern.column_starts[column + 1];
+    Step step;
+    step.assign.target = {Buffer::Jac, static_cast<std::uint32_t>(pattern.row_indices.size())};
     pattern.row_indices.push_back(row);
     plan_.dense_positions.push_back(static_cast<std::int64_t>(column) * static_cast<std::int64_t>(n()) + row);
-    Step step;
-    step.assign.target = {Buffer::Jac, static_cast<std::uint32_t>(plan_.jacobian.size())};
     step.assign.value = value;
     step.assign.cj_term = cj_term;
     plan_.jacobian.push_back(std::move(step));
@@ -293,9 +301,67 @@ void Planner::EmitJacobianEntries(std::vector<std::tuple<std::uint32_t, std::uin
   plan_.has_jacobian = true;
 }
 
+ExprId Planner::SensitivityLeaf() {
+  auto index = static_cast<std::uint32_t>(plan_.defined_value.size());
+  plan_.defined_value.push_back({Buffer::Scratch, static_cast<std::uint32_t>(plan_.scratch_count++)});
+  return plan_.graph.Leaf(Op::Defined, index);
+}
+
+// A solved loop z = h(y, z) by implicit differentiation: (I - dh/dz) dz/dy =
+// dh/dy at the solved z, where dh/dy already carries earlier blocks' totals.
+// Linear steps solve for every column the loop depends on, a group of columns
+// per factorisation, and fail as the loop solve does when the matrix is
+// singular. The inverse of an irreducible matrix is full, so each member
+// depends on every one of those columns.
+template <typename VariableOf, typename TotalOf>
+std::vector<SparseRow> Planner::LoopTotalDerivatives(const analysis::EvaluationBlock& block, VariableOf variable_of,
+                                                     TotalOf total_of) {
+  Simplifier simplify(plan_.graph);
+  const std::size_t size = block.members.size();
+  std::vector<ExprId> member_leaves;
+  for (const NodeRef& member : block.members) member_leaves.push_back(LeafOf(member));
+  std::vector<ExprId> matrix(size * size, simplify.Zero());
+  std::vector<std::map<std::uint32_t, ExprId>> by_y(size);
+  std::set<std::uint32_t> column_set;  // of y
+  for (std::size_t i = 0; i < size; ++i) {
+    matrix[i * size + i] = simplify.One();
+    for (const LeafPartial& partial : LeafPartials(simplify, block.rhs.at(i))) {
+      auto found = std::find(member_leaves.begin(), member_leaves.end(), partial.leaf);
+      if (found == member_leaves.end()) continue;
+      std::size_t k = i * size + static_cast<std::size_t>(found - member_leaves.begin());
+      matrix[k] = simplify.Sub(matrix[k], partial.value);
+    }
+    // The members' own totals are still empty, so this is the part through y and earlier blocks.
+    for (const auto& [column, value] : TotalDerivative(block.rhs[i], variable_of, total_of)) {
+      by_y[i].emplace(column, value);
+      column_set.insert(column);
+    }
+  }
+  std::vector<SparseRow> totals(size);
+  const std::vector<std::uint32_t> columns(column_set.begin(), column_set.end());
+  for (std::size_t first = 0; first < columns.size(); first += kSensitivityColumnsPerSolve) {
+    Step step;
+    step.kind = Step::Kind::Loop;
+    LoopSolve& sensitivity = step.loop;
+    sensitivity.mode = LoopSolve::Mode::Linear;
+    sensitivity.matrix = matrix;
+    const std::size_t last = std::min(columns.size(), first + kSensitivityColumnsPerSolve);
+    sensitivity.columns = static_cast<std::uint32_t>(last - first);
+    for (std::size_t c = first; c < last; ++c) {
+      for (std::size_t i = 0; i < size; ++i) {
+        auto found = by_y[i].find(columns[c]);
+        sensitivity.vector.push_back(found == by_y[i].end() ? simplify.Zero() : found->second);
+        ExprId leaf = SensitivityLeaf();
+        sensitivity.members.push_back(plan_.LeafSlot(plan_.graph.node(leaf)));
+        totals[i].emplace_back(columns[c], leaf);
+      }
+    }
+    plan_.jacobian.push_back(std::move(step));
+  }
+  return totals;
+}
+
 void Planner::PlanOdeJacobian() {
-  for (const analysis::EvaluationBlock& block : analysed_.blocks)
-    if (block.is_loop) return;  // the runtime differences such models numerically
   std::vector<SparseRow> derivative_total(model_.states.size()), defined_total(model_.defined.size());
   auto variable_of = [](const ir::Node& leaf) -> std::int64_t {
     return leaf.op == Op::State ? static_cast<std::int64_t>(leaf.index) : kNotAnUnknown;
@@ -305,10 +371,16 @@ void Planner::PlanOdeJacobian() {
     if (leaf.op == Op::Defined) return &defined_total.at(leaf.index);
     return nullptr;
   };
+  auto total_row = [&](const NodeRef& member) -> SparseRow& {
+    return (member.kind == NodeRef::Kind::Derivative ? derivative_total : defined_total).at(member.index);
+  };
   for (const analysis::EvaluationBlock& block : analysed_.blocks) {
-    const NodeRef& member = block.members.at(0);
-    SparseRow row = TotalDerivative(block.rhs.at(0), variable_of, total_of);
-    (member.kind == NodeRef::Kind::Derivative ? derivative_total : defined_total).at(member.index) = std::move(row);
+    if (block.is_loop) {
+      std::vector<SparseRow> totals = LoopTotalDerivatives(block, variable_of, total_of);
+      for (std::size_t i = 0; i < block.members.size(); ++i) total_row(block.members[i]) = std::move(totals[i]);
+      continue;
+    }
+    total_row(block.members.at(0)) = TotalDerivative(block.rhs.at(0), variable_of, total_of);
   }
   std::vector<std::tuple<std::uint32_t, std::uint32_t, ExprId, ExprId>> entries;
   for (std::uint32_t i = 0; i < derivative_total.size(); ++i)

@@ -47,6 +47,9 @@ struct LoopSolve {
   ir::ExprId determinant = ir::kNoExpr;
   bool zero_members_first = false;  // Linear: vector is rhs evaluated with the members at 0
   std::uint32_t id = 0;             // names the loop's persisted Newton start guess
+  // Linear only: members and vector hold this many systems with the one
+  // matrix, one column of members.size() / columns entries after another.
+  std::uint32_t columns = 1;
 };
 
 struct Step {
@@ -61,7 +64,8 @@ struct ModelPlan {
   ir::ExprGraph graph;           // the model's graph, grown with derivatives
   std::size_t scratch_count = 0;
 
-  // Where each leaf's value lives, by the leaf's index.
+  // Where each leaf's value lives, by the leaf's index. Defined leaves past
+  // the model's own hold the Jacobian's loop sensitivities d member / d y.
   std::vector<Slot> state_value, state_derivative, algebraic_value, defined_value;
   // Derived parameter slot k (p[parameter_count + k]) holds derived[k].
   std::vector<ir::ExprId> derived;
@@ -69,8 +73,8 @@ struct ModelPlan {
 
   std::vector<Step> initialize;  // parameters, derived slots, unknowns, inputs
   std::vector<Step> evaluate;    // ode_rhs or dae_residual, outputs included
-  std::vector<Step> jacobian;    // sparse values, after `evaluate` has run
-  bool has_jacobian = false;     // false when the Jacobian needs a solved loop
+  std::vector<Step> jacobian;    // loop sensitivities, then sparse values, after `evaluate` has run
+  bool has_jacobian = false;     // false when planned without Jacobians
   std::vector<std::int64_t> dense_positions;  // column-major index of each nonzero
 
   Slot LeafSlot(const ir::Node& leaf) const;

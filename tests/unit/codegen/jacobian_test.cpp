@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "tests/unit/codegen/jacobian_check.h"
 #include "tests/unit/codegen/jit_support.h"
 #include "tests/unit/codegen/model_builder.h"
 #include "tests/unit/codegen/reference_evaluator.h"
@@ -18,44 +19,6 @@ namespace {
 
 using ir::ExprId;
 using ir::Op;
-
-// Central differences of f: R^n -> R^n, column-major like the generated code.
-std::vector<double> FiniteDifferenceJacobian(const std::function<std::vector<double>(const std::vector<double>&)>& f,
-                                             const std::vector<double>& at) {
-  std::size_t n = at.size();
-  std::vector<double> jacobian(n * n);
-  for (std::size_t j = 0; j < n; ++j) {
-    double h = 1e-6 * std::fmax(1.0, std::fabs(at[j]));
-    std::vector<double> up = at, down = at;
-    up[j] += h;
-    down[j] -= h;
-    std::vector<double> f_up = f(up), f_down = f(down);
-    for (std::size_t i = 0; i < n; ++i) jacobian[j * n + i] = (f_up[i] - f_down[i]) / (2 * h);
-  }
-  return jacobian;
-}
-
-void ExpectSparseMatchesDense(const runtime::CompiledModel& compiled, const std::vector<double>& sparse,
-                              const std::vector<double>& dense) {
-  const runtime::SparsityPattern& pattern = compiled.jacobian_pattern;
-  std::size_t n = compiled.unknown_count;
-  ASSERT_EQ(pattern.column_starts.size(), n + 1);
-  std::vector<bool> covered(n * n, false);
-  for (std::size_t j = 0; j < n; ++j) {
-    for (auto k = pattern.column_starts[j]; k < pattern.column_starts[j + 1]; ++k) {
-      std::size_t row = static_cast<std::size_t>(pattern.row_indices[static_cast<std::size_t>(k)]);
-      if (k > pattern.column_starts[j]) {
-        EXPECT_LT(pattern.row_indices[static_cast<std::size_t>(k - 1)], row);
-      }
-      covered[j * n + row] = true;
-      EXPECT_EQ(dense[j * n + row], sparse[static_cast<std::size_t>(k)]);
-    }
-  }
-  for (std::size_t k = 0; k < n * n; ++k)
-    if (!covered[k]) {
-      EXPECT_EQ(dense[k], 0.0) << "a nonzero outside the pattern at " << k;
-    }
-}
 
 // ddt of state k exercises one construct on s[k] and s[k+1]; states stay in
 // (0.2, 0.8) where every built-in is differentiable.

@@ -89,7 +89,12 @@ TEST(Loops, LinearLoopWithoutAPlanIsSolvedExactly) {
     EXPECT_NEAR(result.out[1], 2 + a / 4, 1e-14 * std::fabs(2 + a / 4));
     EXPECT_NEAR(result.ydot[0], -a, 1e-14 * std::fabs(a));
   }
-  EXPECT_EQ(compiled.ode_jacobian, nullptr);  // through a solved loop the runtime differences numerically
+  // x' = -(2 + x) / 0.875 by hand, through the loop's sensitivity.
+  ASSERT_NE(compiled.ode_jacobian, nullptr);
+  std::vector<double> y{0.5}, yp(1), p(compiled.parameter_storage), u(compiled.input_count), jacobian(1);
+  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr), runtime::kModelOk);
+  ASSERT_EQ(compiled.ode_jacobian(0.0, y.data(), p.data(), u.data(), jacobian.data()), runtime::kModelOk);
+  EXPECT_NEAR(jacobian[0], -1 / 0.875, 1e-15);
 }
 
 TEST(Loops, LinearLoopFollowsTheAnalysisPlan) {
