@@ -16,3 +16,9 @@ target_link_libraries(codegen_evaluation_bench PRIVATE cdpm_bench_codegen_models
 
 add_executable(codegen_compile_time_bench compile_time_bench.cpp)
 target_link_libraries(codegen_compile_time_bench PRIVATE cdpm_bench_codegen_models benchmark::benchmark)
+
+# Rosenbrock4 and CvodeBDF through an algebraic loop: generated Jacobian against finite differences.
+add_executable(codegen_loop_jacobian_bench loop_jacobian_bench.cpp
+               ${PROJECT_SOURCE_DIR}/tests/unit/integrators/integrator_harness.cpp)
+target_link_libraries(codegen_loop_jacobian_bench PRIVATE cdpm_options cdpm_codegen cdpm_analysis cdpm_sema
+                      cdpm_integrators fmt::fmt benchmark::benchmark)
