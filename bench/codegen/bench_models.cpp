@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -111,13 +112,15 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-runtime::CompiledModel CompileSource(const std::string& source, StageSeconds* seconds, unsigned threads, int level) {
+runtime::CompiledModel CompileSource(const std::string& source, StageSeconds* seconds, unsigned threads, int level,
+                                     bool jacobians) {
   StageSeconds local;
   StageSeconds& stage = seconds ? *seconds : local;
   std::filesystem::path path =
       std::filesystem::temp_directory_path() / fmt::format("cdpm_bench_{}_{}.cdpm", getpid(), source.size());
   std::ofstream(path) << source;
 
+  const std::clock_t cpu_start = std::clock();
   auto start = std::chrono::steady_clock::now();
   SourceManager sources;
   DiagnosticEngine diagnostics(sources);
@@ -135,6 +138,9 @@ runtime::CompiledModel CompileSource(const std::string& source, StageSeconds* se
   start = std::chrono::steady_clock::now();
   codegen::CompileOptions options;
   options.threads = threads;
+  options.jacobians = jacobians;
+  options.statistics = &stage.compile;
+  if (level == 0) options.level = jit::OptimizationLevel::O0;
   if (level == 1) options.level = jit::OptimizationLevel::O1;
   if (level == 2) options.level = jit::OptimizationLevel::O2;
   auto compiled = codegen::CompileModel(*analysed, options);
@@ -148,6 +154,7 @@ runtime::CompiledModel CompileSource(const std::string& source, StageSeconds* se
       compiled->ode_rhs(0.0, y.data(), p.data(), u.data(), ydot.data(), out.data()) != runtime::kModelOk)
     throw std::runtime_error("benchmark model does not evaluate");
   stage.first_call = SecondsSince(start);
+  stage.cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return std::move(*compiled);
 }
 

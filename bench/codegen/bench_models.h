@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "compiler/codegen/compile_model.h"
 #include "runtime/model/compiled_model.h"
 
 namespace cdpm::bench {
@@ -18,13 +19,15 @@ std::string FlatSource(int states);
 
 struct StageSeconds {
   double front_end = 0, analysis = 0, codegen = 0, first_call = 0;
+  double cpu = 0;  // process CPU time of all four, every thread included
+  codegen::CompileStatistics compile;
   double total() const { return front_end + analysis + codegen + first_call; }
 };
 
 // Loads, analyses and JIT-compiles the only model of `source`, then calls
 // initialize and ode_rhs once. Throws std::runtime_error on any failure.
-// `level`: 0 chooses by model size, 1 or 2 forces O1 or O2.
+// `level`: -1 chooses by model size, 0, 1 or 2 forces O0, O1 or O2.
 runtime::CompiledModel CompileSource(const std::string& source, StageSeconds* seconds = nullptr,
-                                     unsigned threads = 2, int level = 0);
+                                     unsigned threads = 2, int level = -1, bool jacobians = true);
 
 }  // namespace cdpm::bench

@@ -1,6 +1,9 @@
 // Source to first call for flat generated models of 1,000 to 100,000 scalar
 // equations, with the time of each stage as a counter (seconds). Arguments:
-// equations, threads, optimisation level (0: chosen by size, 1: O1, 2: O2).
+// equations, threads, optimisation level (-1: chosen by size, 0, 1, 2: O0, O1, O2),
+// Jacobians (1: compiled too, as for implicit algorithms; 0: left out).
+// cpu_s is the process CPU time of all threads; the plan/emit/native
+// counters split codegen_s, and ir_instructions counts the emitted IR.
 
 #include <benchmark/benchmark.h>
 
@@ -13,9 +16,10 @@ void BM_CompileFlat(benchmark::State& state) {
   const std::string source = FlatSource(static_cast<int>(state.range(0)));
   const auto threads = static_cast<unsigned>(state.range(1));
   const auto level = static_cast<int>(state.range(2));
+  const bool jacobians = state.range(3) != 0;
   StageSeconds seconds;
   for (auto _ : state) {
-    runtime::CompiledModel model = CompileSource(source, &seconds, threads, level);
+    runtime::CompiledModel model = CompileSource(source, &seconds, threads, level, jacobians);
     benchmark::DoNotOptimize(model.ode_rhs);
     state.SetIterationTime(seconds.total());
   }
@@ -23,10 +27,19 @@ void BM_CompileFlat(benchmark::State& state) {
   state.counters["analysis_s"] = seconds.analysis;
   state.counters["codegen_s"] = seconds.codegen;
   state.counters["first_call_s"] = seconds.first_call;
+  state.counters["cpu_s"] = seconds.cpu;
+  state.counters["plan_s"] = seconds.compile.plan_seconds;
+  state.counters["emit_s"] = seconds.compile.emit_seconds;
+  state.counters["native_s"] = seconds.compile.native_seconds;
+  state.counters["chunks"] = static_cast<double>(seconds.compile.chunks);
+  state.counters["modules"] = static_cast<double>(seconds.compile.modules);
+  state.counters["nodes"] = static_cast<double>(seconds.compile.expression_nodes);
+  state.counters["ir_instructions"] = static_cast<double>(seconds.compile.ir_instructions);
+  state.counters["level"] = static_cast<double>(seconds.compile.level);
 }
 
 BENCHMARK(BM_CompileFlat)
-    ->ArgsProduct({{1000, 10000, 100000}, {1, 2}, {1, 2}})
+    ->ArgsProduct({{1000, 10000, 100000}, {1, 2}, {-1, 0, 1, 2}, {0, 1}})
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);

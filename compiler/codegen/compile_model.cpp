@@ -1,6 +1,7 @@
 #include "compiler/codegen/compile_model.h"
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 #include <thread>
 
@@ -13,7 +14,7 @@ namespace cdpm::codegen {
 
 namespace {
 
-constexpr std::size_t kLargeModelNodes = 400000;
+constexpr std::size_t kLargeModelNodes = 50000;
 
 struct PendingModule {
   ModuleContents contents;
@@ -46,6 +47,17 @@ void EmitInParallel(const ModelPlan& plan, const ChunkedPlan& chunks, std::vecto
   for (std::thread& worker : workers) worker.join();
 }
 
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::size_t InstructionCount(const std::vector<PendingModule>& modules) {
+  std::size_t count = 0;
+  for (const PendingModule& pending : modules)
+    for (const llvm::Function& function : *pending.module) count += function.getInstructionCount();
+  return count;
+}
+
 template <typename Function>
 Function At(std::uint64_t address) {
   return reinterpret_cast<Function>(static_cast<std::uintptr_t>(address));
@@ -54,11 +66,14 @@ Function At(std::uint64_t address) {
 }  // namespace
 
 jit::OptimizationLevel LevelForSize(std::size_t nodes) {
-  return nodes < kLargeModelNodes ? jit::OptimizationLevel::O2 : jit::OptimizationLevel::O1;
+  return nodes < kLargeModelNodes ? jit::OptimizationLevel::O2 : jit::OptimizationLevel::O0;
 }
 
 llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedModel& analysed,
                                                     const CompileOptions& options) {
+  CompileStatistics unused;
+  CompileStatistics& statistics = options.statistics ? *options.statistics : unused;
+  auto start = std::chrono::steady_clock::now();
   ModelPlan plan;
   try {
     plan = PlanModel(analysed, options.jacobians);
@@ -68,6 +83,8 @@ llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedMode
   }
   ChunkedPlan chunks = ChunkPlan(plan, options.chunk_budget);
   std::size_t nodes = CountNodes(plan.graph, plan.evaluate) + CountNodes(plan.graph, plan.jacobian);
+  statistics.plan_seconds = SecondsSince(start);
+  statistics.expression_nodes = nodes;
 
   jit::SessionOptions session_options;
   session_options.compile_threads = options.threads;
@@ -77,8 +94,15 @@ llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedMode
   if (llvm::Error error = (*session)->DefineHostSymbols({{kDenseSolveSymbol, reinterpret_cast<const void*>(&cdpm_solve_dense)}}))
     return error;
 
+  start = std::chrono::steady_clock::now();
   std::vector<PendingModule> modules = PartitionModules(chunks, options.threads);
   EmitInParallel(plan, chunks, modules, options.threads);
+  statistics.emit_seconds = SecondsSince(start);
+  statistics.chunks = AllChunks(chunks).size();
+  statistics.modules = modules.size();
+  statistics.ir_instructions = InstructionCount(modules);
+  statistics.level = session_options.level;
+  start = std::chrono::steady_clock::now();
   for (PendingModule& pending : modules)
     if (llvm::Error error = (*session)->AddModule(std::move(pending.module), std::move(pending.context)))
       return error;
@@ -90,6 +114,7 @@ llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedMode
     if (!name->empty()) wanted.push_back(*name);
   auto addresses = (*session)->Lookup(wanted);
   if (!addresses) return addresses.takeError();
+  statistics.native_seconds = SecondsSince(start);
 
   runtime::CompiledModel model = std::move(plan.shell);
   auto address_of = [&](const std::string& name) -> std::uint64_t {

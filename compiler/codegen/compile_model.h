@@ -14,6 +14,13 @@
 
 namespace cdpm::codegen {
 
+// Where the compile time went, for benchmarks (seconds are wall time).
+struct CompileStatistics {
+  double plan_seconds = 0, emit_seconds = 0, native_seconds = 0;
+  std::size_t expression_nodes = 0, chunks = 0, modules = 0, ir_instructions = 0;
+  jit::OptimizationLevel level = jit::OptimizationLevel::O2;
+};
+
 struct CompileOptions {
   unsigned threads = 2;                          // IR emission and native compilation
   std::size_t chunk_budget = 4000;               // expression nodes per generated function
@@ -21,11 +28,18 @@ struct CompileOptions {
   // Jacobians cost compile time that grows with their nonzeros (a chain of
   // n derivatives has n^2/2); leave them out when no algorithm uses them.
   bool jacobians = true;
+  CompileStatistics* statistics = nullptr;  // filled in when set
 };
 
-// The optimisation level for a model of `nodes` expression nodes: O2 keeps
-// evaluation as fast as hand-written C++; huge models get O1, which compiles
-// faster (bench/codegen measures both).
+// The optimisation level for a model of `nodes` expression nodes (equations
+// and Jacobian). Below 50,000 nodes O2, whose code matches hand-written -O2
+// C++; from there O0 (no IR passes, fast instruction selection and register
+// allocation), which compiles about 4 times faster and whose calls are at
+// most about 2 times slower. O1 saves little over O2: its back end does the
+// same work. Measured (CPU seconds, source to first call, flat model with
+// Jacobians, 2 threads): 18k nodes O2 0.95, O0 0.42; 180k nodes O2 8.4,
+// O1 7.4, O0 2.0. Per call at 10,000 equations, O0 against O2: 1.0-1.7x
+// (sin-heavy flat model), 2.0x (arithmetic chain). See docs/architecture.md.
 jit::OptimizationLevel LevelForSize(std::size_t nodes);
 
 llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedModel& analysed,

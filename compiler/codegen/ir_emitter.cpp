@@ -190,6 +190,8 @@ llvm::BasicBlock* ModuleEmitter::ReturnBlock(int status) {
 }
 
 llvm::Value* ModuleEmitter::EmitOp(const ir::Node& node, llvm::Value* a, llvm::Value* b, llvm::Value* c) {
+  // Functions that become library calls anyway are called by name: fast
+  // instruction selection lowers such calls itself, but not their intrinsics.
   auto unary = [&](llvm::Intrinsic::ID id) { return b_.CreateUnaryIntrinsic(id, AsDouble(a)); };
   auto libm1 = [&](const char* name) { return b_.CreateCall(LibmFunction(name, 1), {AsDouble(a)}); };
   auto libm2 = [&](const char* name) { return b_.CreateCall(LibmFunction(name, 2), {AsDouble(a), AsDouble(b)}); };
@@ -200,7 +202,7 @@ llvm::Value* ModuleEmitter::EmitOp(const ir::Node& node, llvm::Value* a, llvm::V
     case Op::Sub: return b_.CreateFSub(x(), y());
     case Op::Mul: return b_.CreateFMul(x(), y());
     case Op::Div: return b_.CreateFDiv(x(), y());
-    case Op::Pow: return b_.CreateBinaryIntrinsic(llvm::Intrinsic::pow, x(), y());
+    case Op::Pow: return libm2("pow");
     case Op::Neg: return b_.CreateFNeg(x());
     case Op::Less: return b_.CreateFCmpOLT(x(), y());
     case Op::LessEqual: return b_.CreateFCmpOLE(x(), y());
@@ -212,8 +214,8 @@ llvm::Value* ModuleEmitter::EmitOp(const ir::Node& node, llvm::Value* a, llvm::V
     case Op::Or: return b_.CreateOr(AsBool(a), AsBool(b));
     case Op::Not: return b_.CreateNot(AsBool(a));
     case Op::Select: return b_.CreateSelect(AsBool(a), AsDouble(b), AsDouble(c));
-    case Op::Sin: return unary(llvm::Intrinsic::sin);
-    case Op::Cos: return unary(llvm::Intrinsic::cos);
+    case Op::Sin: return libm1("sin");
+    case Op::Cos: return libm1("cos");
     case Op::Tan: return libm1("tan");
     case Op::Asin: return libm1("asin");
     case Op::Acos: return libm1("acos");
@@ -221,10 +223,10 @@ llvm::Value* ModuleEmitter::EmitOp(const ir::Node& node, llvm::Value* a, llvm::V
     case Op::Sinh: return libm1("sinh");
     case Op::Cosh: return libm1("cosh");
     case Op::Tanh: return libm1("tanh");
-    case Op::Exp: return unary(llvm::Intrinsic::exp);
-    case Op::Log: return unary(llvm::Intrinsic::log);
-    case Op::Log10: return unary(llvm::Intrinsic::log10);
-    case Op::Log2: return unary(llvm::Intrinsic::log2);
+    case Op::Exp: return libm1("exp");
+    case Op::Log: return libm1("log");
+    case Op::Log10: return libm1("log10");
+    case Op::Log2: return libm1("log2");
     case Op::Sqrt: return unary(llvm::Intrinsic::sqrt);
     case Op::Cbrt: return libm1("cbrt");
     case Op::Abs: return unary(llvm::Intrinsic::fabs);

@@ -14,7 +14,12 @@ Session::~Session() = default;
 
 llvm::Expected<std::unique_ptr<Session>> Session::Create(const SessionOptions& options) {
   if (llvm::Error error = InitializeHostTarget()) return error;
+  auto machine_builder = llvm::orc::JITTargetMachineBuilder::detectHost();
+  if (!machine_builder) return machine_builder.takeError();
+  // Without this the JIT's back end runs at its default level whatever `level` says.
+  machine_builder->setCodeGenOptLevel(CodeGenLevel(options.level));
   llvm::orc::LLJITBuilder builder;
+  builder.setJITTargetMachineBuilder(std::move(*machine_builder));
   builder.setNumCompileThreads(options.compile_threads);
   auto jit = builder.create();
   if (!jit) return jit.takeError();
@@ -51,7 +56,13 @@ llvm::Error Session::DefineHostSymbols(const std::vector<HostSymbol>& symbols) {
 llvm::Error Session::AddModule(std::unique_ptr<llvm::Module> module, std::unique_ptr<llvm::LLVMContext> context) {
   module->setDataLayout(jit_->getDataLayout());
   module->setTargetTriple(triple_);
-  return jit_->addIRModule(llvm::orc::ThreadSafeModule(std::move(module), llvm::orc::ThreadSafeContext(std::move(context))));
+  // Straight to the optimising layer: LLJIT's own entry layer, with compile
+  // threads, clones every module into a fresh context before compiling it,
+  // which costs a copy per module; ours has its own context already and no
+  // static constructors for that layer to run.
+  return jit_->getIRTransformLayer().add(
+      jit_->getMainJITDylib(),
+      llvm::orc::ThreadSafeModule(std::move(module), llvm::orc::ThreadSafeContext(std::move(context))));
 }
 
 llvm::Expected<std::vector<std::uint64_t>> Session::Lookup(const std::vector<std::string>& names) {

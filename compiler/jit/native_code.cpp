@@ -26,7 +26,7 @@ llvm::Error InitializeHostTarget() {
   return llvm::Error::success();
 }
 
-static llvm::CodeGenOpt::Level CodeGenLevel(OptimizationLevel level) {
+llvm::CodeGenOpt::Level CodeGenLevel(OptimizationLevel level) {
   switch (level) {
     case OptimizationLevel::O0: return llvm::CodeGenOpt::None;
     case OptimizationLevel::O1: return llvm::CodeGenOpt::Less;

@@ -17,6 +17,9 @@ enum class OptimizationLevel { O0, O1, O2 };
 // Registers the host target with LLVM once per process.
 llvm::Error InitializeHostTarget();
 
+// The instruction selection and register allocation effort of `level`.
+llvm::CodeGenOpt::Level CodeGenLevel(OptimizationLevel level);
+
 llvm::Expected<std::unique_ptr<llvm::TargetMachine>> CreateHostTargetMachine(OptimizationLevel level);
 
 // Runs the standard per-module pipeline of `level` on `module`.

@@ -70,9 +70,9 @@ struct EveryConstruct {
   }
 };
 
-TEST(GeneratedCode, MatchesTheReferenceEvaluatorForEveryConstruct) {
+void ExpectEveryConstructMatchesTheReference(const codegen::CompileOptions& options) {
   EveryConstruct model;
-  runtime::CompiledModel compiled = CompileOrFail(model.builder.OdeInOrder());
+  runtime::CompiledModel compiled = CompileOrFail(model.builder.OdeInOrder(), options);
   ASSERT_NE(compiled.ode_rhs, nullptr);
   ASSERT_EQ(compiled.output_count, model.cases.size());
 
@@ -104,6 +104,18 @@ TEST(GeneratedCode, MatchesTheReferenceEvaluatorForEveryConstruct) {
       EXPECT_TRUE(WithinOneUlp(out[k], expected))
           << model.cases[k].name << ": generated " << out[k] << ", reference " << expected;
     }
+  }
+}
+
+TEST(GeneratedCode, MatchesTheReferenceEvaluatorForEveryConstruct) { ExpectEveryConstructMatchesTheReference({}); }
+
+// Large models compile at the lighter levels; their results must not change.
+TEST(GeneratedCode, MatchesTheReferenceEvaluatorAtEveryOptimizationLevel) {
+  for (jit::OptimizationLevel level : {jit::OptimizationLevel::O0, jit::OptimizationLevel::O1}) {
+    SCOPED_TRACE(static_cast<int>(level));
+    codegen::CompileOptions options;
+    options.level = level;
+    ExpectEveryConstructMatchesTheReference(options);
   }
 }
 
