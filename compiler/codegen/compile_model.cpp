@@ -112,7 +112,12 @@ llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedMode
   for (const std::string* name : {&names.ode_rhs, &names.dae_residual, &names.ode_jacobian, &names.ode_sparse_jacobian,
                                   &names.dae_jacobian, &names.dae_sparse_jacobian})
     if (!name->empty()) wanted.push_back(*name);
-  auto addresses = (*session)->Lookup(wanted);
+  // One chunk of every other module too, so that all modules start compiling
+  // at once rather than when linking the entry points reaches them.
+  std::vector<std::string> looked_up = wanted;
+  for (std::size_t k = 1; k < modules.size(); ++k)
+    if (!modules[k].contents.chunks.empty()) looked_up.push_back(ChunkName(plan, modules[k].contents.chunks.front()));
+  auto addresses = (*session)->Lookup(looked_up);
   if (!addresses) return addresses.takeError();
   statistics.native_seconds = SecondsSince(start);
 

@@ -60,10 +60,6 @@ const std::vector<std::vector<Step>>& Group(const ChunkedPlan& chunks, ChunkGrou
   return chunks.evaluate;
 }
 
-std::string ChunkName(const ModelPlan& plan, ChunkRef ref) {
-  return plan.symbol_prefix + "chunk_" + GroupName(ref.group) + "_" + std::to_string(ref.index);
-}
-
 class ModuleEmitter {
  public:
   ModuleEmitter(llvm::LLVMContext& context, const ModelPlan& plan, const ChunkedPlan& chunks,
@@ -671,6 +667,10 @@ ChunkedPlan ChunkPlan(const ModelPlan& plan, std::size_t budget) {
   chunks.evaluate = SplitIntoChunks(plan.graph, plan.evaluate, budget);
   chunks.jacobian = SplitIntoChunks(plan.graph, plan.jacobian, budget);
   return chunks;
+}
+
+std::string ChunkName(const ModelPlan& plan, ChunkRef ref) {
+  return plan.symbol_prefix + "chunk_" + GroupName(ref.group) + "_" + std::to_string(ref.index);
 }
 
 std::vector<ChunkRef> AllChunks(const ChunkedPlan& chunks) {

@@ -46,6 +46,9 @@ std::unique_ptr<llvm::Module> EmitModule(llvm::LLVMContext& context, const Model
 // Every chunk of every group.
 std::vector<ChunkRef> AllChunks(const ChunkedPlan& chunks);
 
+// The symbol of a chunk's function; external unless its module has the entry points.
+std::string ChunkName(const ModelPlan& plan, ChunkRef ref);
+
 struct EntryPointNames {
   std::string initialize, ode_rhs, dae_residual, ode_jacobian, ode_sparse_jacobian, dae_jacobian, dae_sparse_jacobian;
 };
