@@ -147,9 +147,18 @@ class ModelResolver {
     }
   }
 
-  // Array sizes, then element slots in the resolved model's vectors.
+  // Array sizes first, so that a model over the scalar limit is refused
+  // before millions of elements are made (its arrays then get none); then
+  // the element slots.
   void AllocateVariables() {
+    SizeArrays();
+    for (Symbol& symbol : scope().symbols)
+      if (symbol.kind != DeclKind::Const) AllocateElements(symbol);
+  }
+
+  void SizeArrays() {
     std::int64_t scalars = 0;
+    bool over_limit = false;
     for (Symbol& symbol : scope().symbols) {
       if (symbol.kind == DeclKind::Const) continue;
       const ast::Declaration& declaration = *symbol.declaration;
@@ -159,31 +168,45 @@ class ModelResolver {
           diagnostics_.Emit(module_.expr(declaration.size).span, DiagnosticId::ArraySizeNotPositive, *size);
           size.reset();
         }
-        if (size && scalars + *size > kMaxScalarsPerModel) {
+        if (size && !over_limit && scalars + *size > kMaxScalarsPerModel) {
           diagnostics_.Emit(module_.expr(declaration.size).span, DiagnosticId::TooManyScalars, ast_model_.name.text,
                             kMaxScalarsPerModel);
-          size.reset();
+          over_limit = true;
         }
+        if (over_limit) size.reset();
         symbol.is_array = true;
         symbol.size_failed = !size;
         equations_incomplete_ = equations_incomplete_ || !size;  // equations of the broken array cannot be matched
         symbol.size = size.value_or(0);
       }
       scalars += symbol.size;
-      std::vector<ir::Variable>& variables = VariablesOf(symbol.kind);
-      symbol.first = static_cast<std::uint32_t>(variables.size());
-      for (std::int64_t element = 0; element < symbol.size; ++element) {
-        ir::Variable variable;
-        variable.name = ElementName(symbol, element);
-        variable.kind = *VarKindOf(symbol.kind);
-        variable.span = declaration.name.span;
-        variable.description = declaration.description;
-        if (symbol.is_array) {
-          variable.array_name = symbol.name();
-          variable.element = element;
-        }
-        variables.push_back(std::move(variable));
+    }
+    if (over_limit) DropArrayElements();
+  }
+
+  void DropArrayElements() {
+    for (Symbol& symbol : scope().symbols) {
+      if (!symbol.is_array) continue;
+      symbol.size = 0;
+      symbol.size_failed = true;
+    }
+  }
+
+  void AllocateElements(Symbol& symbol) {
+    const ast::Declaration& declaration = *symbol.declaration;
+    std::vector<ir::Variable>& variables = VariablesOf(symbol.kind);
+    symbol.first = static_cast<std::uint32_t>(variables.size());
+    for (std::int64_t element = 0; element < symbol.size; ++element) {
+      ir::Variable variable;
+      variable.name = ElementName(symbol, element);
+      variable.kind = *VarKindOf(symbol.kind);
+      variable.span = declaration.name.span;
+      variable.description = declaration.description;
+      if (symbol.is_array) {
+        variable.array_name = symbol.name();
+        variable.element = element;
       }
+      variables.push_back(std::move(variable));
     }
   }
 

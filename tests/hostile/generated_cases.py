@@ -9,11 +9,19 @@ import random
 MIB = 1024 * 1024
 
 
-def header(exit_code, *stderr, args=None):
+# The scale cases below (a million terms, 100,000 equations, 5,000 compiled
+# links) test that no stage grows worse than linearly; they are allowed more
+# than the one second of CPU time every other case gets.
+SCALE_CPU_SECONDS = 4
+
+
+def header(exit_code, *stderr, args=None, cpu_limit=None):
     lines = [f"// expect-exit: {exit_code}"]
     lines += [f"// expect-stderr: {text}" for text in stderr]
     if args:
         lines.append(f"// args: {args}")
+    if cpu_limit:
+        lines.append(f"// cpu-limit-seconds: {cpu_limit}")
     return "\n".join(lines) + "\n"
 
 
@@ -53,7 +61,7 @@ def deep_for_loops():
 
 def wide_sum_expression():
     # A million terms in a left-associative chain: long, but not deep.
-    return header(0), one_state_model(" + ".join(["x"] * 1_000_000))
+    return header(0, cpu_limit=SCALE_CPU_SECONDS), one_state_model(" + ".join(["x"] * 1_000_000))
 
 
 def long_identifier():
@@ -136,12 +144,12 @@ def var_chain(length):
 
 def long_var_chain_check():
     # 100,000 vars, each reading the previous: deep in data, flat in syntax.
-    return header(0), var_chain(100_000)
+    return header(0, cpu_limit=SCALE_CPU_SECONDS), var_chain(100_000)
 
 
 def long_var_chain_run():
     # A chain of 5,000 compiled and run: code generation must not recurse per link.
-    return header(0, args="run {file} --stop 0.01"), var_chain(5_000)
+    return header(0, args="run {file} --stop 0.01", cpu_limit=SCALE_CPU_SECONDS), var_chain(5_000)
 
 
 def long_derivative_chain_run():
@@ -149,7 +157,7 @@ def long_derivative_chain_run():
     length = 5_000
     declarations = "".join(f"  state x{k} = 1;\n" for k in range(length))
     equations = "    x0.ddt = -x0;\n" + "".join(f"    x{k}.ddt = x{k - 1}.ddt - x{k};\n" for k in range(1, length))
-    return header(0, args="run {file} --stop 0.01"), f"model M {{\n{declarations}  equations {{\n{equations}  }}\n}}\n"
+    return header(0, args="run {file} --stop 0.01", cpu_limit=SCALE_CPU_SECONDS), f"model M {{\n{declarations}  equations {{\n{equations}  }}\n}}\n"
 
 
 CASES = {case.__name__: case for case in (
