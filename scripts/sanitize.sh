@@ -18,6 +18,9 @@ built=$SECONDS
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0"
 export LSAN_OPTIONS="suppressions=$repo_root/tests/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+# The hostile-input runner widens its CPU-time and memory limits for the
+# sanitizers' slowdown and shadow memory.
+export CDPM_TEST_SANITIZED=1
 status=0
 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" || status=$?
 finished=$SECONDS

@@ -24,13 +24,20 @@ struct ModelEvaluationError {
 // tolerances or the problem's stiffness make the algorithm crawl.
 constexpr std::size_t kMaxStepsPerSync = 100000;
 
+// The first element of a contiguous vector (std or uBLAS), or null when it
+// has none: a component without states has empty vectors.
+template <typename Vector>
+auto FirstElement(Vector& vector) -> decltype(&vector[0]) {
+  return vector.size() == 0 ? nullptr : &vector[0];
+}
+
 // odeint's system signature over any contiguous state type.
 class ModelSystem {
  public:
   explicit ModelSystem(ModelInstance& component) : component_(&component) {}
   template <typename State, typename Derivative>
   void operator()(const State& y, Derivative& ydot, double t) const {
-    if (int status = component_->Rhs(t, &y[0], &ydot[0])) throw ModelEvaluationError{status, t};
+    if (int status = component_->Rhs(t, FirstElement(y), FirstElement(ydot))) throw ModelEvaluationError{status, t};
   }
 
  private:

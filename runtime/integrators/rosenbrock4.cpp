@@ -21,17 +21,17 @@ class ModelJacobian {
 
   void operator()(const UblasState& y, ublas::matrix<double>& jac, double t, UblasState& dfdt) {
     const std::size_t n = component_->size();
-    Evaluate(component_->Rhs(t, &y[0], f0_.data()), t);
+    Evaluate(component_->Rhs(t, odeint_support::FirstElement(y), f0_.data()), t);
     if (component_->model().ode_jacobian != nullptr) {
-      Evaluate(component_->OdeJacobian(t, &y[0], jac_.data()), t);
+      Evaluate(component_->OdeJacobian(t, odeint_support::FirstElement(y), jac_.data()), t);
     } else {
-      Evaluate(ForwardDifferenceJacobian(*component_, t, &y[0], f0_.data(), jac_), t);
+      Evaluate(ForwardDifferenceJacobian(*component_, t, odeint_support::FirstElement(y), f0_.data(), jac_), t);
     }
     for (std::size_t row = 0; row < n; ++row) {
       for (std::size_t column = 0; column < n; ++column) jac(row, column) = jac_[row + n * column];
     }
     const double dt = std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(std::abs(t), 1.0);
-    Evaluate(component_->Rhs(t + dt, &y[0], f1_.data()), t);
+    Evaluate(component_->Rhs(t + dt, odeint_support::FirstElement(y), f1_.data()), t);
     for (std::size_t i = 0; i < n; ++i) dfdt[i] = (f1_[i] - f0_[i]) / dt;
   }
 
