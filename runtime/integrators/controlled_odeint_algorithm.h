@@ -2,7 +2,9 @@
 
 // An odeint error-controlled stepper driven to each TimeStep boundary: steps
 // are shortened to land on the boundary, and the step-size suggestion carries
-// over to the next TimeStep instead of restarting.
+// over to the next TimeStep instead of restarting. A step is taken into a
+// scratch state, so that a step that turns out non-finite leaves the last
+// good state in the component.
 
 #include <boost/numeric/odeint.hpp>
 
@@ -23,6 +25,7 @@ class ControlledOdeintAlgorithm final : public IntegrationBase {
     component_ = &component;
     t_ = t0;
     max_step_ = EffectiveMaxStep(properties, limits);
+    y_next_.assign(component.size(), 0.0);
     stepper_ = boost::numeric::odeint::make_controlled(properties.absolute_tolerance, properties.relative_tolerance,
                                                        max_step_, ErrorStepper());
     try {
@@ -69,8 +72,13 @@ class ControlledOdeintAlgorithm final : public IntegrationBase {
       const bool lands_on_boundary = dt_ >= remaining;
       double dt = lands_on_boundary ? remaining : dt_;
       const double t_before = t_;
-      if (stepper_.try_step(odeint_support::ModelSystem(*component_), y, t_, dt) == controlled_step_result::success) {
-        if (!odeint_support::AllFinite(y)) return odeint_support::NonFiniteState(Info(), t_before);
+      if (stepper_.try_step(odeint_support::ModelSystem(*component_), y, t_, y_next_, dt) ==
+          controlled_step_result::success) {
+        if (!odeint_support::AllFinite(y_next_)) {
+          t_ = t_before;
+          return odeint_support::NonFiniteState(Info(), t_before);
+        }
+        std::copy(y_next_.begin(), y_next_.end(), y.begin());
         if (lands_on_boundary) {
           t_ = t_end;
           dt_ = std::max(dt_, dt);  // a shortened step says nothing against the current size
@@ -87,6 +95,7 @@ class ControlledOdeintAlgorithm final : public IntegrationBase {
   using Controlled = typename boost::numeric::odeint::result_of::make_controlled<ErrorStepper>::type;
   Controlled stepper_;
   ModelInstance* component_ = nullptr;
+  std::vector<double> y_next_;
   double t_ = 0;
   double dt_ = 0;
   double max_step_ = 0;

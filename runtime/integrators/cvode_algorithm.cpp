@@ -24,8 +24,7 @@ bool IsRhsFailure(int flag) {
 }
 
 std::string ModelRemedy(int model_status) {
-  if (model_status == kModelNonFinite) return "set MaxTimeStep, or check the model where it divides, takes sqrt or log";
-  return "check the algebraic loop's start values, or use IDA";
+  return ModelStatusRemedy(model_status, "set MaxTimeStep, or check the model where it divides, takes sqrt or log");
 }
 
 }  // namespace
@@ -169,7 +168,8 @@ Status CvodeAlgorithm::SolverFailure(int flag, double t) const {
     case CV_ERR_FAILURE:
       if (model_failed) return Failure(Info(), t, record_.model_reason, ModelRemedy(record_.model_status));
       return Failure(Info(), t, "error test failures",
-                     adams ? "try CvodeBDF or Rosenbrock4 for stiff problems"
+                     adams ? "lower MinTimeStep, set MaxTimeStep or loosen the tolerances; try CvodeBDF or Rosenbrock4 "
+                             "for stiff problems"
                            : "lower MinTimeStep, set MaxTimeStep or loosen the tolerances");
     case CV_CONV_FAILURE:
       if (model_failed) return Failure(Info(), t, record_.model_reason, ModelRemedy(record_.model_status));
@@ -177,7 +177,8 @@ Status CvodeAlgorithm::SolverFailure(int flag, double t) const {
                      "if the model has an algebraic loop use IDA; otherwise lower MinTimeStep or set MaxTimeStep");
     case CV_LSETUP_FAIL:
       if (model_failed) return Failure(Info(), t, "the Jacobian failed: " + record_.model_reason, "");
-      return Failure(Info(), t, "the linear solver setup failed (singular iteration matrix)", "set MaxTimeStep");
+      // A singular matrix is recoverable for CVODE (a retry with a smaller step), so this is another failure.
+      return Failure(Info(), t, "the linear solver setup failed unrecoverably", "");
     case CV_LSOLVE_FAIL:
       return Failure(Info(), t, "the linear solve failed", "set MaxTimeStep");
     default:

@@ -40,7 +40,8 @@ Status FixedStepAlgorithm::Advance(double t_end, bool, AdvanceReport& report) {
       const int status = Step(t_, h);
       if (status != kModelOk) {
         report.time_reached = t_;
-        return ModelFailure(Info(), t_, status, *component_, "reduce TimeStep or use an adaptive algorithm");
+        return ModelFailure(Info(), t_, status, *component_,
+                            "reduce TimeStep, or use an adaptive algorithm (CvodeBDF if the model is stiff)");
       }
       ++report.internal_steps;
       t_ = i + 1 == static_cast<std::size_t>(steps) ? t_end : t_start + static_cast<double>(i + 1) * h;

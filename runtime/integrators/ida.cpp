@@ -29,9 +29,12 @@ constexpr int kIdaMaxOrder = 5;
 
 CallbackRecord& RecordOf(void* record) { return *static_cast<CallbackRecord*>(record); }
 
+const char* kSingularRemedy =
+    "every algebraic unknown needs an equation whose derivative in it is nonzero at the solution: rewrite the "
+    "equation (z^2 = 0 as z = 0), or start the unknown away from where that derivative vanishes";
+
 std::string ModelRemedy(int model_status) {
-  if (model_status == kModelNonFinite) return "set MaxTimeStep, or check the model where it divides, takes sqrt or log";
-  return "check the algebraic loop's start values";
+  return ModelStatusRemedy(model_status, "set MaxTimeStep, or check the model where it divides, takes sqrt or log");
 }
 
 class Ida final : public IntegrationBase {
@@ -56,6 +59,8 @@ class Ida final : public IntegrationBase {
   Status ConsistentStart(double t0, double first_output);
   void CopyOut();
   Status SolverFailure(int flag, double t) const;
+  // SingularMatrixReason for IDA's last linear solver call.
+  std::string SingularReason() const;
 
   long max_num_steps_ = 0;
   double t_ = 0;
@@ -180,10 +185,14 @@ Status Ida::ConsistentStart(double t0, double first_output) {
   const int flag = IDACalcIC(memory_.get(), IDA_YA_YDP_INIT, first_output);
   if (flag < 0) {
     std::string detail = FlagName(IDAGetReturnFlagName, flag);
+    // A singular matrix is recoverable for IDACalcIC, so it ends as IDA_NO_RECOVERY, and is named here.
+    const std::string singular = record_.model_status == kModelOk ? SingularReason() : "";
     if (record_.model_status != kModelOk) detail += ", " + record_.model_reason;
+    if (!singular.empty()) detail += ": " + singular;
     return Failure(Info(), t0, "inconsistent initial conditions (IDACalcIC failed: " + detail + ")",
-                   "give start values that satisfy the algebraic equations, and ddt values as guesses for the "
-                   "derivatives");
+                   singular.empty() ? "give start values that satisfy the algebraic equations, and ddt values as "
+                                      "guesses for the derivatives"
+                                    : kSingularRemedy);
   }
   SetupCheck check(Info(), t0, IDAGetReturnFlagName);
   check(IDAGetConsistentIC(memory_.get(), y_.get(), yp_.get()), "IDAGetConsistentIC");
@@ -224,8 +233,17 @@ Status Ida::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
   return check.status();
 }
 
+std::string Ida::SingularReason() const {
+  long last_linear_flag = 0;
+  if (IDAGetLastLinFlag(memory_.get(), &last_linear_flag) != IDA_SUCCESS) return "";
+  return SingularMatrixReason(last_linear_flag, linear_solver_.get(), *record_.component);
+}
+
 Status Ida::SolverFailure(int flag, double t) const {
   const bool model_failed = record_.model_status != kModelOk;
+  if (!model_failed && (flag == IDA_CONV_FAIL || flag == IDA_LSETUP_FAIL)) {
+    if (std::string singular = SingularReason(); !singular.empty()) return Failure(Info(), t, singular, kSingularRemedy);
+  }
   switch (flag) {
     case IDA_TOO_MUCH_WORK:
       return Failure(Info(), t, "too much work (MaxNumSteps = " + std::to_string(max_num_steps_) + " reached)",
@@ -241,8 +259,7 @@ Status Ida::SolverFailure(int flag, double t) const {
                      "check that the algebraic equations have a solution near the current state; set MaxTimeStep");
     case IDA_LSETUP_FAIL:
       if (model_failed) return Failure(Info(), t, "the Jacobian failed: " + record_.model_reason, "");
-      return Failure(Info(), t, "the linear solver setup failed (singular iteration matrix)",
-                     "check that every algebraic unknown appears in an equation");
+      return Failure(Info(), t, "the linear solver setup failed unrecoverably", "");
     case IDA_LSOLVE_FAIL:
       return Failure(Info(), t, "the linear solve failed", "set MaxTimeStep");
     case IDA_RES_FAIL:

@@ -11,7 +11,14 @@ namespace cdpm::runtime::odeint_support {
 namespace {
 
 constexpr double kSmallestStep = 1e-6;  // the first step when y or f is near zero, times max_step
-const char* kStiffRemedy = "loosen the tolerances, or try CvodeBDF or Rosenbrock4 if the problem is stiff";
+
+// The stiff algorithms to suggest: not the one that failed.
+std::string StiffAlternatives(const AlgorithmInfo& info) {
+  return info.implicit ? "CvodeBDF" : "CvodeBDF or Rosenbrock4";
+}
+std::string StiffRemedy(const AlgorithmInfo& info) {
+  return "loosen the tolerances, or try " + StiffAlternatives(info) + " if the problem is stiff";
+}
 
 }  // namespace
 
@@ -55,13 +62,16 @@ Status CheckModelSupported(const AlgorithmInfo& info, const ModelInstance& compo
 
 Status TooMuchWork(const AlgorithmInfo& info, double t) {
   return Failure(info, t, "too much work (" + std::to_string(kMaxStepsPerSync) + " internal steps in one TimeStep)",
-                 kStiffRemedy);
+                 "use a shorter TimeStep (the limit counts the steps of one TimeStep), loosen the tolerances, or try " +
+                     StiffAlternatives(info) + " if the problem is stiff");
 }
 
 Status Underflow(const AlgorithmInfo& info, double t, double dt) {
   char step[32];
   std::snprintf(step, sizeof step, "%g", dt);
-  return Failure(info, t, std::string("step size underflow (h = ") + step + ")", kStiffRemedy);
+  return Failure(info, t, std::string("error test failures: step size underflow (h = ") + step + ")",
+                 "check the model near this time: the solution grows without bound or a derivative jumps there; "
+                 "otherwise " + StiffRemedy(info));
 }
 
 Status NonFiniteState(const AlgorithmInfo& info, double t) {
@@ -70,17 +80,16 @@ Status NonFiniteState(const AlgorithmInfo& info, double t) {
 
 Status FromOdeintError(const AlgorithmInfo& info, double t, const boost::numeric::odeint::odeint_error& error) {
   if (dynamic_cast<const boost::numeric::odeint::step_adjustment_error*>(&error) != nullptr) {
-    return Failure(info, t, "error test failures (no acceptable step size found after 500 tries)", kStiffRemedy);
+    return Failure(info, t, "error test failures (no acceptable step size found after 500 tries)", StiffRemedy(info));
   }
   std::string reason = error.what();
   if (!reason.empty()) reason[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(reason[0])));
   if (!reason.empty() && reason.back() == '.') reason.pop_back();
-  return Failure(info, t, reason, kStiffRemedy);
+  return Failure(info, t, reason, StiffRemedy(info));
 }
 
 Status FromModelError(const AlgorithmInfo& info, const ModelEvaluationError& error, const ModelInstance& component) {
-  return ModelFailure(info, error.time, error.status, component,
-                      error.status == kModelNonFinite ? "set MaxTimeStep or tighten the tolerances" : "");
+  return ModelFailure(info, error.time, error.status, component, "set MaxTimeStep or tighten the tolerances");
 }
 
 }  // namespace cdpm::runtime::odeint_support

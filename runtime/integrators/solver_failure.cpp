@@ -11,13 +11,28 @@ std::string ModelStatusReason(int status, const ModelInstance& component) {
   return reason;
 }
 
+std::string ModelStatusRemedy(int status, std::string nonfinite_remedy) {
+  switch (status) {
+    case kModelLoopSolveFailed:
+      return "use DAE form (SolverType = DAE) so that IDA solves the loop, or give the loop's unknowns start values "
+             "nearer the solution";
+    case kModelSingularLoop:
+      return "use DAE form (SolverType = DAE) so that IDA solves the loop";
+    case kModelNonFinite:
+      return nonfinite_remedy;
+    default:
+      return "";
+  }
+}
+
 Status Failure(const AlgorithmInfo& info, double time, std::string reason, std::string remedy) {
   return Status::Fail({info.name, time, std::move(reason), std::move(remedy)});
 }
 
 Status ModelFailure(const AlgorithmInfo& info, double time, int status, const ModelInstance& component,
-                    std::string remedy) {
-  return Failure(info, time, ModelStatusReason(status, component), std::move(remedy));
+                    std::string nonfinite_remedy) {
+  return Failure(info, time, ModelStatusReason(status, component),
+                 ModelStatusRemedy(status, std::move(nonfinite_remedy)));
 }
 
 double EffectiveMaxStep(const Properties& properties, const StepLimits& limits) {

@@ -12,9 +12,14 @@ namespace cdpm::runtime {
 // "the model produced NaN or infinity in y[3] (x)", "algebraic loop solve did not converge", ...
 std::string ModelStatusReason(int status, const ModelInstance& component);
 
+// The remedy for a failing model status: DAE form for a failed or singular
+// algebraic-loop solve, `nonfinite_remedy` (the algorithm's own) for NaN or infinity.
+std::string ModelStatusRemedy(int status, std::string nonfinite_remedy);
+
 Status Failure(const AlgorithmInfo& info, double time, std::string reason, std::string remedy);
+// A failure with ModelStatusReason and ModelStatusRemedy.
 Status ModelFailure(const AlgorithmInfo& info, double time, int status, const ModelInstance& component,
-                    std::string remedy);
+                    std::string nonfinite_remedy);
 
 // The MaxTimeStep an algorithm uses: the property, or the SimulatorManager's maximum for 0.
 double EffectiveMaxStep(const Properties& properties, const StepLimits& limits);

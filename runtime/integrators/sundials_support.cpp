@@ -36,6 +36,18 @@ void CopyPattern(const SparsityPattern& pattern, SUNMatrix matrix) {
   std::copy(pattern.row_indices.begin(), pattern.row_indices.end(), SUNSparseMatrix_IndexValues(matrix));
 }
 
+std::string SingularMatrixReason(long last_linear_flag, SUNLinearSolver solver, const ModelInstance& component) {
+  if (last_linear_flag != SUNLS_LUFACT_FAIL && last_linear_flag != SUNLS_PACKAGE_FAIL_REC) return "";
+  std::string reason = "singular iteration matrix";
+  // The dense LU's own last flag is the 1-based column of the zero pivot.
+  const sunindextype column = last_linear_flag == SUNLS_LUFACT_FAIL ? SUNLinSolLastFlag(solver) - 1 : -1;
+  if (column < 0 || static_cast<std::size_t>(column) >= component.size()) return reason;
+  reason += " (no pivot in the column of y[" + std::to_string(column) + "]";
+  const std::vector<std::string>& names = component.model().unknown_names;
+  if (static_cast<std::size_t>(column) < names.size()) reason += " (" + names[static_cast<std::size_t>(column)] + ")";
+  return reason + ")";
+}
+
 std::string FlagName(char* (*name_of)(long int), int flag) {
   char* name = name_of(flag);  // SUNDIALS allocates the name with malloc
   if (name == nullptr) return "flag " + std::to_string(flag);

@@ -59,6 +59,12 @@ void StoreErrorMessage(int error_code, const char* module, const char* function,
 // Copies the model's sparsity pattern into a CSC SUNSparseMatrix.
 void CopyPattern(const SparsityPattern& pattern, SUNMatrix matrix);
 
+// When the last linear solver call was a setup that found the iteration
+// matrix singular (`last_linear_flag` from CVodeGetLastLinFlag or
+// IDAGetLastLinFlag): "singular iteration matrix", naming the unknown whose
+// column has no pivot when the dense LU says which. Empty otherwise.
+std::string SingularMatrixReason(long last_linear_flag, SUNLinearSolver solver, const ModelInstance& component);
+
 // A solver's flag name, such as "CV_CONV_FAILURE"; `name_of` is CVodeGetReturnFlagName or IDA's.
 std::string FlagName(char* (*name_of)(long int), int flag);
 

@@ -215,6 +215,64 @@ int UnsolvableResidual(double, const double* y, const double* yp, const double*,
   return kModelOk;
 }
 
+// ---- blow-up, recoverable NaN and the DAE failure cases
+int BlowUpRhs(double, const double* y, const double*, const double*, double* ydot, double*) {
+  ydot[0] = y[0] * y[0];
+  return kModelOk;
+}
+int NanWhenNegativeRhs(double, const double* y, const double* p, const double*, double* ydot, double*) {
+  if (y[0] < 0) {
+    ++nan_when_negative_evaluations;
+    ydot[0] = std::nan("");
+  } else {
+    ydot[0] = -p[0] * y[0];
+  }
+  return kModelOk;
+}
+int DaeFailureInit(double*, double* y, double* yp, double*, const unsigned char*) {
+  y[0] = 1, y[1] = 0, yp[0] = -1, yp[1] = 0;
+  return kModelOk;
+}
+int SingularAlgebraicResidual(double, const double* y, const double* yp, const double*, const double*, double* res,
+                              double*) {
+  res[0] = yp[0] + y[0];
+  res[1] = y[1] * y[1];
+  return kModelOk;
+}
+int SingularAlgebraicJacobian(double, const double* y, const double*, const double*, const double*, double cj,
+                              double* jac) {
+  jac[0] = cj + 1, jac[1] = 0;  // column x
+  jac[2] = 0, jac[3] = 2 * y[1];  // column z
+  return kModelOk;
+}
+int NanResidualAfterHalfSecond(double t, const double* y, const double* yp, const double*, const double*,
+                               double* res, double*) {
+  res[0] = t < 0.5 ? yp[0] + y[0] : std::nan("");
+  return kModelOk;
+}
+int DaeDecayInit(double*, double* y, double* yp, double*, const unsigned char*) {
+  y[0] = 1, yp[0] = -1;
+  return kModelOk;
+}
+int DaeZeroInit(double*, double* y, double* yp, double*, const unsigned char*) {
+  y[0] = 0, yp[0] = 0;
+  return kModelOk;
+}
+int DaeJumpResidual(double t, const double*, const double* yp, const double*, const double*, double* res, double*) {
+  res[0] = yp[0] - (t < 0.503 ? 0 : 1e3);
+  return kModelOk;
+}
+int DaeStiffRelaxationResidual(double, const double* y, const double* yp, const double*, const double*, double* res,
+                               double*) {
+  res[0] = yp[0] + 1e6 * (y[0] - 1);
+  return kModelOk;
+}
+int DaeWrongSignJacobian(double, const double*, const double*, const double*, const double*, double cj,
+                         double* jac) {
+  jac[0] = cj - 1e6;  // the true dF/dx + cj dF/dx' is cj + 1e6
+  return kModelOk;
+}
+
 // ---- heat equation
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t n = kHeatPoints;
@@ -348,6 +406,64 @@ CompiledModel UnsolvableAlgebraicModel() {
   model.initialize = UnsolvableInit;
   model.dae_residual = UnsolvableResidual;
   model.differential_ids = {1, 0};
+  return model;
+}
+
+CompiledModel BlowUpModel() {
+  CompiledModel model = OdeModel("BlowUp", 0, 1);
+  model.unknown_names = {"x"};
+  model.initialize = FailingInit;
+  model.ode_rhs = BlowUpRhs;
+  return model;
+}
+
+int nan_when_negative_evaluations = 0;
+
+CompiledModel NanWhenNegativeModel() {
+  CompiledModel model = OdeModel("NanWhenNegative", 1, 1);
+  model.unknown_names = {"x"};
+  model.initialize = DecayInit;
+  model.ode_rhs = NanWhenNegativeRhs;
+  return model;
+}
+
+CompiledModel SingularAlgebraicModel() {
+  CompiledModel model = OdeModel("SingularAlgebraic", 0, 2);
+  model.dae = true;
+  model.unknown_names = {"x", "z"};
+  model.initialize = DaeFailureInit;
+  model.dae_residual = SingularAlgebraicResidual;
+  model.dae_jacobian = SingularAlgebraicJacobian;
+  model.differential_ids = {1, 0};
+  return model;
+}
+
+CompiledModel NanResidualAfterHalfSecondModel() {
+  CompiledModel model = OdeModel("NanResidualAfterHalfSecond", 0, 1);
+  model.dae = true;
+  model.unknown_names = {"x"};
+  model.initialize = DaeDecayInit;
+  model.dae_residual = NanResidualAfterHalfSecond;
+  model.differential_ids = {1};
+  return model;
+}
+
+CompiledModel DaeJumpModel() {
+  CompiledModel model = OdeModel("DaeJump", 0, 1);
+  model.dae = true;
+  model.initialize = DaeZeroInit;
+  model.dae_residual = DaeJumpResidual;
+  model.differential_ids = {1};
+  return model;
+}
+
+CompiledModel DaeWrongJacobianModel() {
+  CompiledModel model = OdeModel("DaeWrongJacobian", 0, 1);
+  model.dae = true;
+  model.initialize = DaeZeroInit;
+  model.dae_residual = DaeStiffRelaxationResidual;
+  model.dae_jacobian = DaeWrongSignJacobian;
+  model.differential_ids = {1};
   return model;
 }
 

@@ -30,6 +30,22 @@ runtime::CompiledModel JumpModel();
 runtime::CompiledModel WrongJacobianModel();
 // y1' = -y1 and 0 = y2^2 + 1, which has no real solution for y2.
 runtime::CompiledModel UnsolvableAlgebraicModel();
+// x' = x^2, x(0) = 1: x = 1 / (1 - t) blows up at t = 1.
+runtime::CompiledModel BlowUpModel();
+// x' = -k x, x(0) = 1, p = {k}, with NaN from the model whenever a trial state has x < 0:
+// the exact solution exp(-k t) never does, so a retried step can recover.
+runtime::CompiledModel NanWhenNegativeModel();
+extern int nan_when_negative_evaluations;  // how often the model returned NaN
+// DAE failure cases; x is differential with x(0) = 1, z algebraic.
+// x' + x = 0 and z^2 = 0 from z = 0, with the exact Jacobian: dF/dz = 2 z = 0
+// makes the iteration matrix singular.
+runtime::CompiledModel SingularAlgebraicModel();
+// x' + x = 0 until t = 0.5, then a NaN residual (no algebraic unknown).
+runtime::CompiledModel NanResidualAfterHalfSecondModel();
+// x' = 0 before t = 0.503 and 1e3 after, in residual form x' - f(t) = 0, x(0) = 0.
+runtime::CompiledModel DaeJumpModel();
+// x' + 1e6 (x - 1) = 0, x(0) = 0, with a Jacobian of the wrong sign: Newton diverges.
+runtime::CompiledModel DaeWrongJacobianModel();
 // The heat equation u_t = u_xx on (0, 1), u = 0 at both ends, by central
 // differences on n = kHeatPoints interior points: tridiagonal, with the
 // sparse Jacobian only. Started on the first eigenmode sin(pi x_i), its exact

@@ -1,0 +1,235 @@
+// The failure-mode table of docs/solvers.md, one test per applicable cell:
+// each algorithm that can meet a mode is driven into it by a model whose
+// failure follows from its equations, and must name the mode, the time and a
+// remedy, and leave only finite numbers in the state.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "tests/unit/integrators/integrator_harness.h"
+#include "tests/unit/integrators/test_models.h"
+
+namespace cdpm::test {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+using ::testing::StartsWith;
+using ::testing::Values;
+
+const runtime::IntegrationFailure& FailureOf(const RunResult& result) {
+  EXPECT_FALSE(result.status.ok());
+  return result.status.failure();
+}
+
+RunSettings Settings(double stop_time, double time_step) {
+  RunSettings settings;
+  settings.stop_time = stop_time;
+  settings.time_step = time_step;
+  return settings;
+}
+
+void ExpectFiniteState(const RunResult& result) {
+  for (double value : result.y) EXPECT_TRUE(std::isfinite(value)) << value;
+}
+
+std::string NameOf(const ::testing::TestParamInfo<const char*>& info) { return info.param; }
+
+// ---- too much work
+
+// x'' = -w^2 x with w = 1e4 over one TimeStep of 100 s is 1.6e5 periods; no
+// explicit or Rosenbrock method resolves a period in fewer than a few steps,
+// so each needs far more than the cap of 100,000 steps in that TimeStep.
+class OdeintTooMuchWork : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(OdeintTooMuchWork, StopsAtTheStepCapOfOneTimeStep) {
+  RunSettings settings = Settings(100, 100);
+  settings.parameters = {1e4};
+  const RunResult result = RunAlgorithm(GetParam(), OscillatorModel(), settings);
+  const runtime::IntegrationFailure& failure = FailureOf(result);
+  EXPECT_EQ(failure.algorithm, GetParam());
+  EXPECT_EQ(failure.reason, "too much work (100000 internal steps in one TimeStep)");
+  EXPECT_EQ(result.internal_steps, 100000u);
+  EXPECT_GT(failure.time, 0);
+  EXPECT_LT(failure.time, 100);
+  EXPECT_THAT(failure.remedy, HasSubstr("shorter TimeStep"));
+  ExpectFiniteState(result);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, OdeintTooMuchWork,
+                         Values("BulirschStoer", "CashKarp", "DormandPrince", "Fehlberg78", "Rosenbrock4"), NameOf);
+
+TEST(OdeintTooMuchWorkRemedy, Rosenbrock4DoesNotSuggestItself) {
+  RunSettings settings = Settings(100, 100);
+  settings.parameters = {1e4};
+  const RunResult result = RunAlgorithm("Rosenbrock4", OscillatorModel(), settings);
+  EXPECT_THAT(FailureOf(result).remedy, Not(HasSubstr("Rosenbrock4")));
+  EXPECT_THAT(FailureOf(result).remedy, HasSubstr("CvodeBDF"));
+}
+
+// ROBER to 1e5 takes any SUNDIALS method hundreds of steps; 20 are allowed.
+class SundialsTooMuchWork : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SundialsTooMuchWork, NamesMaxNumSteps) {
+  RunSettings settings = Settings(1e5, 1e5);
+  settings.properties.max_num_steps = 20;
+  const bool dae = std::string(GetParam()) == "IDA";
+  const RunResult result = RunAlgorithm(GetParam(), dae ? RoberDaeModel() : RoberModel(), settings);
+  const runtime::IntegrationFailure& failure = FailureOf(result);
+  EXPECT_EQ(failure.algorithm, GetParam());
+  EXPECT_EQ(failure.reason, "too much work (MaxNumSteps = 20 reached)");
+  EXPECT_EQ(result.internal_steps, 20u);
+  EXPECT_GT(failure.time, 0);
+  EXPECT_LT(failure.time, 1e5);
+  EXPECT_THAT(failure.remedy, HasSubstr("increase MaxNumSteps"));
+  ExpectFiniteState(result);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, SundialsTooMuchWork, Values("CvodeAdams", "CvodeBDF", "IDA"), NameOf);
+
+// ---- error test failures
+
+// x = 1/(1 - t): near t = 1 the error test keeps failing until the step is
+// below the rounding level of t, with x still finite (about 1e13 there).
+class OdeintErrorTestFailures : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(OdeintErrorTestFailures, ShrinkTheStepToUnderflowAtABlowUp) {
+  const RunResult result = RunAlgorithm(GetParam(), BlowUpModel(), Settings(2, 0.01));
+  const runtime::IntegrationFailure& failure = FailureOf(result);
+  EXPECT_EQ(failure.algorithm, GetParam());
+  EXPECT_THAT(failure.reason, StartsWith("error test failures: step size underflow (h = "));
+  // Within the tolerances of the analytic blow-up time.
+  EXPECT_NEAR(failure.time, 1.0, 1e-3);
+  EXPECT_THAT(failure.remedy, HasSubstr("grows without bound"));
+  ExpectFiniteState(result);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, OdeintErrorTestFailures,
+                         Values("BulirschStoer", "CashKarp", "DormandPrince", "Fehlberg78", "Rosenbrock4"), NameOf);
+
+// The jump of x' from 0 to 1e3 at t = 0.503 gives a step of 1e-3 across it a
+// local error of about 0.5 * 1e3 * 1e-3 = 0.5, far above 1e-8, however often it is retried.
+class SundialsErrorTestFailures : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SundialsErrorTestFailures, WhenMinTimeStepHidesAJump) {
+  RunSettings settings = Settings(1, 0.1);
+  settings.properties.min_time_step = 1e-3;
+  settings.properties.relative_tolerance = 1e-8;
+  settings.properties.absolute_tolerance = 1e-8;
+  const bool dae = std::string(GetParam()) == "IDA";
+  const RunResult result = RunAlgorithm(GetParam(), dae ? DaeJumpModel() : JumpModel(), settings);
+  const runtime::IntegrationFailure& failure = FailureOf(result);
+  EXPECT_EQ(failure.algorithm, GetParam());
+  EXPECT_EQ(failure.reason, "error test failures");
+  EXPECT_NEAR(failure.time, 0.503, 0.0011);
+  EXPECT_THAT(failure.remedy, HasSubstr("lower MinTimeStep"));
+  ExpectFiniteState(result);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, SundialsErrorTestFailures, Values("CvodeAdams", "CvodeBDF", "IDA"), NameOf);
+
+// ---- convergence failures
+
+// A Jacobian of the wrong sign makes each Newton correction move away from
+// the root x = 1 of x' = -1e6 (x - 1); MinTimeStep stops the step from
+// shrinking to where the iteration would converge anyway.
+class SundialsConvergenceFailures : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SundialsConvergenceFailures, WithAWrongJacobian) {
+  RunSettings settings = Settings(1, 0.1);
+  settings.properties.min_time_step = 1e-3;
+  const bool dae = std::string(GetParam()) == "IDA";
+  if (dae) settings.start_derivatives = {1e6};  // consistent at t = 0: x' = -1e6 (0 - 1)
+  const RunResult result = RunAlgorithm(GetParam(), dae ? DaeWrongJacobianModel() : WrongJacobianModel(), settings);
+  const runtime::IntegrationFailure& failure = FailureOf(result);
+  EXPECT_EQ(failure.algorithm, GetParam());
+  EXPECT_EQ(failure.reason, "convergence test failures");
+  EXPECT_LT(failure.time, 1);
+  EXPECT_THAT(failure.remedy, HasSubstr("MaxTimeStep"));
+  ExpectFiniteState(result);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, SundialsConvergenceFailures, Values("CvodeAdams", "CvodeBDF", "IDA"), NameOf);
+
+// ---- a singular iteration matrix
+
+// dF/dz = 2 z = 0 at the start z = 0: the row of z in dF/dy + cj dF/dy' is zero
+// for every cj, so no step size makes the dense LU factorisation succeed.
+TEST(IdaSingularIterationMatrix, IsNamedWithItsRemedy) {
+  const RunResult result = RunAlgorithm("IDA", SingularAlgebraicModel(), Settings(1, 0.1));
+  const runtime::IntegrationFailure& failure = FailureOf(result);
+  EXPECT_EQ(failure.algorithm, "IDA");
+  EXPECT_DOUBLE_EQ(failure.time, 0);
+  EXPECT_THAT(failure.reason, HasSubstr("IDA_NO_RECOVERY: singular iteration matrix (no pivot in the column of y[1] (z))"));
+  EXPECT_THAT(failure.remedy, HasSubstr("algebraic unknown"));
+  ExpectFiniteState(result);
+}
+
+// ---- a failed algebraic-loop solve inside the right-hand side
+
+class LoopSolveFailure : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(LoopSolveFailure, NamesTheLoopAndSuggestsDaeForm) {
+  const RunResult result = RunAlgorithm(GetParam(), LoopFailsAfterHalfSecondModel(), Settings(1, 0.01));
+  const runtime::IntegrationFailure& failure = FailureOf(result);
+  EXPECT_EQ(failure.algorithm, GetParam());
+  EXPECT_EQ(failure.reason, "algebraic loop solve did not converge");
+  EXPECT_NEAR(failure.time, 0.5, 0.011);
+  EXPECT_LE(result.time, 0.5);
+  EXPECT_THAT(failure.remedy, HasSubstr("SolverType = DAE"));
+  ExpectFiniteState(result);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, LoopSolveFailure,
+                         Values("Euler", "Heun", "RungeKutta4", "BulirschStoer", "CashKarp", "DormandPrince",
+                                "Fehlberg78", "Rosenbrock4", "CvodeAdams", "CvodeBDF"),
+                         NameOf);
+
+// ---- NaN or infinity from the model
+
+// NaN from t = 0.5 on, whatever the step: no retry can recover, so every
+// algorithm ends there, naming the unknown, with the state before it kept.
+class PersistentNonFinite : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(PersistentNonFinite, NamesTheUnknownAndTheTime) {
+  const bool dae = std::string(GetParam()) == "IDA";
+  const RunResult result =
+      RunAlgorithm(GetParam(), dae ? NanResidualAfterHalfSecondModel() : NanAfterHalfSecondModel(), Settings(1, 0.01));
+  const runtime::IntegrationFailure& failure = FailureOf(result);
+  EXPECT_EQ(failure.algorithm, GetParam());
+  EXPECT_EQ(failure.reason, "the model produced NaN or infinity in y[0] (x)");
+  EXPECT_NEAR(failure.time, 0.5, 0.011);
+  EXPECT_LE(result.time, 0.5);
+  EXPECT_FALSE(failure.remedy.empty());
+  ExpectFiniteState(result);
+  // x = exp(-t) up to the failure, to the default tolerances.
+  ASSERT_EQ(result.y.size(), 1u);
+  EXPECT_NEAR(result.y[0], std::exp(-result.time), 2e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, PersistentNonFinite,
+                         Values("Euler", "Heun", "RungeKutta4", "BulirschStoer", "CashKarp", "DormandPrince",
+                                "Fehlberg78", "Rosenbrock4", "CvodeAdams", "CvodeBDF", "IDA"),
+                         NameOf);
+
+// NaN only for trial states with x < 0, which x = exp(-k t) never has: the
+// SUNDIALS methods treat it as recoverable and retry with a smaller step.
+TEST(RecoverableNonFinite, CvodeRetriesAndFinishes) {
+  RunSettings settings = Settings(1, 1);
+  settings.parameters = {50};
+  settings.properties.relative_tolerance = 1e-2;
+  settings.properties.absolute_tolerance = 1e-2;
+  nan_when_negative_evaluations = 0;
+  const RunResult result = RunAlgorithm("CvodeBDF", NanWhenNegativeModel(), settings);
+  ASSERT_TRUE(result.status.ok()) << result.status.failure().reason;
+  EXPECT_GT(nan_when_negative_evaluations, 0);
+  EXPECT_DOUBLE_EQ(result.time, 1);
+  ASSERT_EQ(result.y.size(), 1u);
+  EXPECT_NEAR(result.y[0], std::exp(-50.0), 1e-2);
+}
+
+}  // namespace
+}  // namespace cdpm::test
