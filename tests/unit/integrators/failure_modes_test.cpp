@@ -168,6 +168,28 @@ TEST(IdaSingularIterationMatrix, IsNamedWithItsRemedy) {
   ExpectFiniteState(result);
 }
 
+TEST(IdaSingularIterationMatrix, DuringTheRunIsNamedToo) {
+  const RunResult result = RunAlgorithm("IDA", SingularAfterHalfSecondModel(), Settings(1, 0.01));
+  const runtime::IntegrationFailure& failure = FailureOf(result);
+  EXPECT_EQ(failure.reason, "singular iteration matrix (no pivot in the column of y[1] (z))");
+  EXPECT_GE(failure.time, 0.5 - 0.011);  // the last step that ended before the Jacobian turned singular
+  EXPECT_LT(failure.time, 1);
+  EXPECT_THAT(failure.remedy, HasSubstr("algebraic unknown"));
+  ExpectFiniteState(result);
+}
+
+// z^2 + 1 = 0 has no real root; from z = 1 (where dF/dz = 2 is not singular) Newton wanders without converging.
+TEST(IdaInconsistentStart, WithoutASingularMatrixAsksForBetterStartValues) {
+  RunSettings settings = Settings(1, 0.1);
+  settings.start_values = {1, 1};
+  const RunResult result = RunAlgorithm("IDA", UnsolvableAlgebraicModel(), settings);
+  const runtime::IntegrationFailure& failure = FailureOf(result);
+  EXPECT_DOUBLE_EQ(failure.time, 0);
+  EXPECT_THAT(failure.reason, StartsWith("inconsistent initial conditions (IDACalcIC failed: IDA_"));
+  EXPECT_THAT(failure.reason, Not(HasSubstr("singular")));
+  EXPECT_THAT(failure.remedy, HasSubstr("give start values that satisfy the algebraic equations"));
+}
+
 // ---- a failed algebraic-loop solve inside the right-hand side
 
 class LoopSolveFailure : public ::testing::TestWithParam<const char*> {};
@@ -215,21 +237,39 @@ INSTANTIATE_TEST_SUITE_P(Algorithms, PersistentNonFinite,
                                 "Fehlberg78", "Rosenbrock4", "CvodeAdams", "CvodeBDF", "IDA"),
                          NameOf);
 
-// NaN only for trial states with x < 0, which x = exp(-k t) never has: the
-// SUNDIALS methods treat it as recoverable and retry with a smaller step.
-TEST(RecoverableNonFinite, CvodeRetriesAndFinishes) {
-  RunSettings settings = Settings(1, 1);
-  settings.parameters = {50};
-  settings.properties.relative_tolerance = 1e-2;
-  settings.properties.absolute_tolerance = 1e-2;
-  nan_when_negative_evaluations = 0;
-  const RunResult result = RunAlgorithm("CvodeBDF", NanWhenNegativeModel(), settings);
+// One NaN, on the 20th evaluation: the SUNDIALS methods treat NaN as a
+// recoverable failure, retry with a smaller step and finish on exp(-t).
+class RecoverableNonFinite : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RecoverableNonFinite, IsRetriedAndTheRunFinishes) {
+  const bool dae = std::string(GetParam()) == "IDA";
+  const RunResult result = RunAlgorithm(GetParam(), dae ? DaeNanOnceModel() : NanOnceModel(), Settings(1, 0.1));
   ASSERT_TRUE(result.status.ok()) << result.status.failure().reason;
-  EXPECT_GT(nan_when_negative_evaluations, 0);
+  EXPECT_GT(nan_once_evaluations, kNanOnceEvaluation);  // the NaN was met, and evaluation went on
   EXPECT_DOUBLE_EQ(result.time, 1);
   ASSERT_EQ(result.y.size(), 1u);
-  EXPECT_NEAR(result.y[0], std::exp(-50.0), 1e-2);
+  EXPECT_NEAR(result.y[0], std::exp(-1.0), 1e-4);
 }
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, RecoverableNonFinite, Values("CvodeAdams", "CvodeBDF", "IDA"), NameOf);
+
+// The other algorithms have no way to reject a step on a model failure, so
+// the same single NaN ends their run cleanly (docs/solvers.md says so).
+class UnrecoveredNonFinite : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(UnrecoveredNonFinite, EndsTheRunAtTheNan) {
+  const RunResult result = RunAlgorithm(GetParam(), NanOnceModel(), Settings(1, 0.01));
+  const runtime::IntegrationFailure& failure = FailureOf(result);
+  EXPECT_EQ(failure.reason, "the model produced NaN or infinity in y[0] (x)");
+  EXPECT_EQ(nan_once_evaluations, kNanOnceEvaluation);  // nothing was evaluated after it
+  EXPECT_LT(failure.time, 1);
+  ExpectFiniteState(result);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, UnrecoveredNonFinite,
+                         Values("Euler", "Heun", "RungeKutta4", "BulirschStoer", "CashKarp", "DormandPrince",
+                                "Fehlberg78", "Rosenbrock4"),
+                         NameOf);
 
 }  // namespace
 }  // namespace cdpm::test

@@ -220,13 +220,14 @@ int BlowUpRhs(double, const double* y, const double*, const double*, double* ydo
   ydot[0] = y[0] * y[0];
   return kModelOk;
 }
-int NanWhenNegativeRhs(double, const double* y, const double* p, const double*, double* ydot, double*) {
-  if (y[0] < 0) {
-    ++nan_when_negative_evaluations;
-    ydot[0] = std::nan("");
-  } else {
-    ydot[0] = -p[0] * y[0];
-  }
+int NanOnceInit(double*, double* y, double* yp, double*, const unsigned char*) {
+  nan_once_evaluations = 0;
+  y[0] = 1, yp[0] = -1;
+  return kModelOk;
+}
+double NanOnDueEvaluation(double value) { return ++nan_once_evaluations == kNanOnceEvaluation ? std::nan("") : value; }
+int NanOnceRhs(double, const double* y, const double*, const double*, double* ydot, double*) {
+  ydot[0] = NanOnDueEvaluation(-y[0]);
   return kModelOk;
 }
 int DaeFailureInit(double*, double* y, double* yp, double*, const unsigned char*) {
@@ -243,6 +244,23 @@ int SingularAlgebraicJacobian(double, const double* y, const double*, const doub
                               double* jac) {
   jac[0] = cj + 1, jac[1] = 0;  // column x
   jac[2] = 0, jac[3] = 2 * y[1];  // column z
+  return kModelOk;
+}
+int DecoupledResidual(double t, const double* y, const double* yp, const double*, const double*, double* res,
+                      double*) {
+  res[0] = yp[0] + y[0] - (t < 0.5 ? 0 : 10);
+  res[1] = y[1];
+  return kModelOk;
+}
+int SingularAfterHalfSecondJacobian(double t, const double*, const double*, const double*, const double*, double cj,
+                                    double* jac) {
+  jac[0] = cj + 1, jac[1] = 0;
+  jac[2] = 0, jac[3] = t < 0.5 ? 1 : 0;
+  return kModelOk;
+}
+int DaeNanOnceResidual(double, const double* y, const double* yp, const double*, const double*, double* res,
+                       double*) {
+  res[0] = NanOnDueEvaluation(yp[0] + y[0]);
   return kModelOk;
 }
 int NanResidualAfterHalfSecond(double t, const double* y, const double* yp, const double*, const double*,
@@ -417,13 +435,13 @@ CompiledModel BlowUpModel() {
   return model;
 }
 
-int nan_when_negative_evaluations = 0;
+int nan_once_evaluations = 0;
 
-CompiledModel NanWhenNegativeModel() {
-  CompiledModel model = OdeModel("NanWhenNegative", 1, 1);
+CompiledModel NanOnceModel() {
+  CompiledModel model = OdeModel("NanOnce", 0, 1);
   model.unknown_names = {"x"};
-  model.initialize = DecayInit;
-  model.ode_rhs = NanWhenNegativeRhs;
+  model.initialize = NanOnceInit;
+  model.ode_rhs = NanOnceRhs;
   return model;
 }
 
@@ -435,6 +453,27 @@ CompiledModel SingularAlgebraicModel() {
   model.dae_residual = SingularAlgebraicResidual;
   model.dae_jacobian = SingularAlgebraicJacobian;
   model.differential_ids = {1, 0};
+  return model;
+}
+
+CompiledModel SingularAfterHalfSecondModel() {
+  CompiledModel model = OdeModel("SingularAfterHalfSecond", 0, 2);
+  model.dae = true;
+  model.unknown_names = {"x", "z"};
+  model.initialize = DaeFailureInit;
+  model.dae_residual = DecoupledResidual;
+  model.dae_jacobian = SingularAfterHalfSecondJacobian;
+  model.differential_ids = {1, 0};
+  return model;
+}
+
+CompiledModel DaeNanOnceModel() {
+  CompiledModel model = OdeModel("DaeNanOnce", 0, 1);
+  model.dae = true;
+  model.unknown_names = {"x"};
+  model.initialize = NanOnceInit;
+  model.dae_residual = DaeNanOnceResidual;
+  model.differential_ids = {1};
   return model;
 }
 

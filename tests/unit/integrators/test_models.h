@@ -32,14 +32,21 @@ runtime::CompiledModel WrongJacobianModel();
 runtime::CompiledModel UnsolvableAlgebraicModel();
 // x' = x^2, x(0) = 1: x = 1 / (1 - t) blows up at t = 1.
 runtime::CompiledModel BlowUpModel();
-// x' = -k x, x(0) = 1, p = {k}, with NaN from the model whenever a trial state has x < 0:
-// the exact solution exp(-k t) never does, so a retried step can recover.
-runtime::CompiledModel NanWhenNegativeModel();
-extern int nan_when_negative_evaluations;  // how often the model returned NaN
+// x' = -x, x(0) = 1, whose 20th evaluation after initialisation (only) gives
+// NaN: a step retried after it sees finite values again.
+constexpr int kNanOnceEvaluation = 20;
+runtime::CompiledModel NanOnceModel();
+extern int nan_once_evaluations;  // evaluations since initialisation
 // DAE failure cases; x is differential with x(0) = 1, z algebraic.
 // x' + x = 0 and z^2 = 0 from z = 0, with the exact Jacobian: dF/dz = 2 z = 0
 // makes the iteration matrix singular.
 runtime::CompiledModel SingularAlgebraicModel();
+// x' + x = f(t) and z = 0, f jumping from 0 to 10 at t = 0.5 (so that IDA
+// shrinks its step and sets up its matrix again there), with a Jacobian whose
+// z entry drops to 0 from t = 0.5: the iteration matrix is singular from then on.
+runtime::CompiledModel SingularAfterHalfSecondModel();
+// NanOnceModel in residual form x' + x = 0 (counting in nan_once_evaluations too).
+runtime::CompiledModel DaeNanOnceModel();
 // x' + x = 0 until t = 0.5, then a NaN residual (no algebraic unknown).
 runtime::CompiledModel NanResidualAfterHalfSecondModel();
 // x' = 0 before t = 0.503 and 1e3 after, in residual form x' - f(t) = 0, x(0) = 0.
