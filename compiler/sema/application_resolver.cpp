@@ -151,7 +151,8 @@ class ApplicationResolver {
     CheckCycleAgainstTimeStep(time_step, fs);
   }
 
-  // One process cycle (1/fs) holds a whole number of TimeSteps.
+  // One process cycle (1/fs) holds a whole number of TimeSteps: the
+  // SimulatorManager exchanges signals at steps and writes results at cycles.
   void CheckCycleAgainstTimeStep(const ast::Setting* time_step, const ast::Setting* fs) {
     double cycle = 1.0 / application_.fs;
     SourceSpan where = time_step ? time_step->span : (fs ? fs->span : application_.span);
@@ -163,8 +164,9 @@ class ApplicationResolver {
     }
     double steps = cycle / application_.time_step;
     if (std::fabs(steps - std::round(steps)) > 1e-6 * steps) {
-      diagnostics_.Emit(where, DiagnosticId::CycleNotMultipleOfTimeStep, fmt::format("{}", cycle),
-                        fmt::format("{}", application_.time_step));
+      auto builder = diagnostics_.Emit(where, DiagnosticId::CycleNotMultipleOfTimeStep, fmt::format("{}", cycle),
+                                       fmt::format("{}", application_.time_step));
+      if (fs && time_step) builder.Note(fs->span, DiagnosticId::NoteSetHere, "fs");
     }
   }
 

@@ -14,18 +14,15 @@ if(NOT Python3_Interpreter_FOUND)
 endif()
 
 set(runner ${CMAKE_CURRENT_SOURCE_DIR}/run_hostile.py)
+# The runner enforces each case's CPU-time, wall-time and memory limits; the
+# CTest timeout only backs it up, above its widest (sanitized) wall limit.
 function(cdpm_add_hostile_test name)
   add_test(NAME hostile.${name} COMMAND ${Python3_EXECUTABLE} ${runner} --cdpm $<TARGET_FILE:cdpm> ${ARGN})
-  set_tests_properties(hostile.${name} PROPERTIES TIMEOUT 30 LABELS hostile
+  set_tests_properties(hostile.${name} PROPERTIES TIMEOUT 150 LABELS hostile
                        ENVIRONMENT "CDPM_STDLIB=${PROJECT_SOURCE_DIR}/stdlib")
 endfunction()
 
-# Cases of `cdpm run` join once the run command exists.
-set(categories sema limits application analysis regressions)
-if(EXISTS ${PROJECT_SOURCE_DIR}/compiler/driver/run_command.cpp)
-  list(APPEND categories run)
-endif()
-foreach(category IN LISTS categories)
+foreach(category sema limits application analysis regressions run)
   file(GLOB cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${category}/*.cdpm)
   foreach(case IN LISTS cases)
     get_filename_component(name ${case} NAME_WE)

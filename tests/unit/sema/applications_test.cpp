@@ -136,8 +136,7 @@ TEST(Applications, TimeStepMustFitInOneCycle) {
   LoadResult longer = LoadApplication("application A { TimeStep = 0.1; fs = 100; }\n");
   EXPECT_THAT(longer.errors, ElementsAre(HasSubstr("TimeStep = 0.1 s is longer than one process cycle (1/fs = 0.01 s)")));
   LoadResult uneven = LoadApplication("application A { TimeStep = 0.003; fs = 100; }\n");
-  EXPECT_THAT(uneven.errors, IsEmpty());
-  EXPECT_THAT(uneven.warnings, ElementsAre(HasSubstr("is not a whole number of TimeSteps")));
+  EXPECT_THAT(uneven.errors, ElementsAre(HasSubstr("one process cycle (1/fs = 0.01 s) is not a whole number of TimeSteps (0.003 s)")));
 }
 
 TEST(Applications, PropertyValuesAreValidated) {
