@@ -1,5 +1,6 @@
 #include "runtime/integrators/fixed_step_algorithm.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "runtime/integrators/solver_failure.h"
@@ -10,6 +11,14 @@ namespace {
 
 constexpr std::size_t kWorkVectors = 5;
 constexpr double kStepRounding = 1e-9;  // a sync step this close to TimeStep is one step
+const char* kNonFiniteRemedy = "reduce TimeStep, or use an adaptive algorithm (CvodeBDF if the model is stiff)";
+
+bool AllFinite(const std::vector<double>& y) {
+  for (double value : y) {
+    if (!std::isfinite(value)) return false;
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -25,6 +34,7 @@ Status FixedStepAlgorithm::Initialize(ModelInstance& component, double t0, const
   t_ = t0;
   time_step_ = limits.time_step;
   work_.assign(kWorkVectors, std::vector<double>(component.size(), 0.0));
+  y_before_step_.assign(component.size(), 0.0);
   return Status::Ok();
 }
 
@@ -37,11 +47,15 @@ Status FixedStepAlgorithm::Advance(double t_end, bool, AdvanceReport& report) {
     const double h = span / steps;
     const double t_start = t_;
     for (std::size_t i = 0; i < static_cast<std::size_t>(steps); ++i) {
+      std::copy(component_->y.begin(), component_->y.end(), y_before_step_.begin());
       const int status = Step(t_, h);
-      if (status != kModelOk) {
-        report.time_reached = t_;
-        return ModelFailure(Info(), t_, status, *component_,
-                            "reduce TimeStep, or use an adaptive algorithm (CvodeBDF if the model is stiff)");
+      report.time_reached = t_;
+      if (status != kModelOk) return ModelFailure(Info(), t_, status, *component_, kNonFiniteRemedy);
+      if (!AllFinite(component_->y)) {
+        // Finite derivatives can still overflow the state; keep the last finite one.
+        Status failure = NonFiniteSolution(Info(), t_, component_->y, *component_, kNonFiniteRemedy);
+        std::copy(y_before_step_.begin(), y_before_step_.end(), component_->y.begin());
+        return failure;
       }
       ++report.internal_steps;
       t_ = i + 1 == static_cast<std::size_t>(steps) ? t_end : t_start + static_cast<double>(i + 1) * h;

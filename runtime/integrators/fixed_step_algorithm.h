@@ -28,6 +28,7 @@ class FixedStepAlgorithm : public IntegrationBase {
   double t_ = 0;
   double time_step_ = 0;
   std::vector<std::vector<double>> work_;
+  std::vector<double> y_before_step_;
 };
 
 }  // namespace cdpm::runtime

@@ -1,5 +1,7 @@
 #include "runtime/integrators/solver_failure.h"
 
+#include <cmath>
+
 namespace cdpm::runtime {
 
 std::string ModelStatusReason(int status, const ModelInstance& component) {
@@ -33,6 +35,16 @@ Status ModelFailure(const AlgorithmInfo& info, double time, int status, const Mo
                     std::string nonfinite_remedy) {
   return Failure(info, time, ModelStatusReason(status, component),
                  ModelStatusRemedy(status, std::move(nonfinite_remedy)));
+}
+
+Status NonFiniteSolution(const AlgorithmInfo& info, double time, const std::vector<double>& y,
+                         const ModelInstance& component, std::string remedy) {
+  std::size_t index = 0;
+  while (index < y.size() && std::isfinite(y[index])) ++index;
+  std::string reason = "the solution became NaN or infinite in y[" + std::to_string(index) + "]";
+  const std::vector<std::string>& names = component.model().unknown_names;
+  if (index < names.size()) reason += " (" + names[index] + ")";
+  return Failure(info, time, std::move(reason), std::move(remedy));
 }
 
 double EffectiveMaxStep(const Properties& properties, const StepLimits& limits) {

@@ -21,6 +21,11 @@ Status Failure(const AlgorithmInfo& info, double time, std::string reason, std::
 Status ModelFailure(const AlgorithmInfo& info, double time, int status, const ModelInstance& component,
                     std::string nonfinite_remedy);
 
+// A step whose result overflowed although the model's values were finite:
+// "the solution became NaN or infinite in y[i] (x)", naming the first such unknown of `y`.
+Status NonFiniteSolution(const AlgorithmInfo& info, double time, const std::vector<double>& y,
+                         const ModelInstance& component, std::string remedy);
+
 // The MaxTimeStep an algorithm uses: the property, or the SimulatorManager's maximum for 0.
 double EffectiveMaxStep(const Properties& properties, const StepLimits& limits);
 

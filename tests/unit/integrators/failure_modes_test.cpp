@@ -154,6 +154,36 @@ TEST_P(SundialsConvergenceFailures, WithAWrongJacobian) {
 
 INSTANTIATE_TEST_SUITE_P(Algorithms, SundialsConvergenceFailures, Values("CvodeAdams", "CvodeBDF", "IDA"), NameOf);
 
+// ---- a state that overflows although the derivatives are finite
+
+// x' = 0.5 x with TimeStep 100 multiplies x by 1 + 50 = 51 per Euler step and
+// by 1 + 50 + 50^2/2 = 1301 per Heun step, with derivatives (0.5 x, and Heun's
+// 0.5 * 51 x) still finite: 51^180 = 10^307.4 but 51^181 = 10^309.1 overflows
+// (DBL_MAX = 10^308.25), as does 1301^99 = 10^308.3 after 1301^98 = 10^305.2.
+struct OverflowCase {
+  const char* algorithm;
+  int finite_steps;  // steps before the one that overflows
+  double growth;     // per step
+};
+
+class FixedStepOverflow : public ::testing::TestWithParam<OverflowCase> {};
+
+TEST_P(FixedStepOverflow, KeepsTheLastFiniteState) {
+  RunSettings settings = Settings(1e5, 100);
+  settings.parameters = {-0.5};
+  const RunResult result = RunAlgorithm(GetParam().algorithm, DecayModel(), settings);
+  const runtime::IntegrationFailure& failure = FailureOf(result);
+  EXPECT_EQ(failure.reason, "the solution became NaN or infinite in y[0] (y1)");
+  EXPECT_DOUBLE_EQ(failure.time, 100.0 * GetParam().finite_steps);
+  EXPECT_THAT(failure.remedy, HasSubstr("reduce TimeStep"));
+  ASSERT_EQ(result.y.size(), 1u);
+  EXPECT_NEAR(std::log10(result.y[0]), GetParam().finite_steps * std::log10(GetParam().growth), 1e-9);
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, FixedStepOverflow,
+                         Values(OverflowCase{"Euler", 180, 51}, OverflowCase{"Heun", 98, 1301}),
+                         [](const auto& info) { return std::string(info.param.algorithm); });
+
 // ---- a singular iteration matrix
 
 // dF/dz = 2 z = 0 at the start z = 0: the row of z in dF/dy + cj dF/dy' is zero
