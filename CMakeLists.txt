@@ -18,14 +18,14 @@ option(CDPM_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(CdpmDependencies)
 include(CdpmWarnings)
-include(CdpmStages)
 
 set(CDPM_STDLIB_DIR "${CMAKE_CURRENT_SOURCE_DIR}/stdlib" CACHE PATH "Where std/... imports resolve")
 
 add_subdirectory(grammar)
 add_subdirectory(runtime)
 add_subdirectory(compiler)
-cdpm_add_stages(stdlib examples)
+add_subdirectory(stdlib)
+add_subdirectory(examples)
 
 
 if(CDPM_BUILD_TESTS)

@@ -1,1 +1,5 @@
-cdpm_add_stages(frontend analysis codegen solvers manager)
+add_subdirectory(frontend)
+add_subdirectory(analysis)
+add_subdirectory(codegen)
+add_subdirectory(solvers)
+add_subdirectory(manager)

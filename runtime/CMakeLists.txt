@@ -1,1 +1,4 @@
-cdpm_add_stages(model integrators output manager)
+add_subdirectory(model)
+add_subdirectory(integrators)
+add_subdirectory(output)
+add_subdirectory(manager)

@@ -10,7 +10,5 @@ add_library(cdpm_codegen
   ir_emitter.cpp
   compile_model.cpp
   emit_native.cpp)
-target_link_libraries(cdpm_codegen PUBLIC cdpm_options cdpm_jit cdpm_ir cdpm_runtime_model cdpm_codegen_support cdpm_llvm)
-if(TARGET cdpm_analysis)
-  target_link_libraries(cdpm_codegen PUBLIC cdpm_analysis)
-endif()
+target_link_libraries(cdpm_codegen PUBLIC cdpm_options cdpm_jit cdpm_ir cdpm_analysis cdpm_runtime_model
+                                           cdpm_codegen_support cdpm_llvm)

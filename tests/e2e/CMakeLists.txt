@@ -1,6 +1,6 @@
 # End-to-end tests: each test_*.py drives the `cdpm` binary and compares its
 # results with solutions known independently (analytic or hand-solved).
-cdpm_add_stages(emit)
+add_subdirectory(emit)
 
 if(NOT TARGET cdpm)
   return()

@@ -1,12 +1,7 @@
 # The hostile corpus: each input runs through the `cdpm` command line and
 # must end with its stated exit code and diagnostic, within the runner's time
 # and memory limits (run_hostile.py). One CTest test per input.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/parse/CMakeLists.txt)
-  add_subdirectory(parse)
-endif()
-if(NOT TARGET cdpm)
-  return()
-endif()
+add_subdirectory(parse)
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT Python3_Interpreter_FOUND)
   message(WARNING "no Python 3 interpreter: the hostile-input tests are not registered")
