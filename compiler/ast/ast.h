@@ -3,7 +3,11 @@
 // The parser's output: one Module per file. Nodes live in the module's vectors
 // and refer to each other by index, so a module is a plain value.
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
+#include <initializer_list>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -30,21 +34,53 @@ enum class ExprKind : std::uint8_t {
 enum class UnaryOp : std::uint8_t { Negate, Plus, Not };
 enum class BinaryOp : std::uint8_t { Add, Sub, Mul, Div, Pow, Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual, And, Or };
 
+struct Identifier {
+  std::string text;
+  SourceSpan span;
+};
+
+// An expression's operands: up to three held inline (every kind but a call
+// with more arguments), so that most nodes own no heap allocation.
+class Operands {
+ public:
+  Operands() = default;
+  Operands(std::initializer_list<ExprId> ids) { Assign(ids.begin(), ids.end()); }
+  explicit Operands(const std::vector<ExprId>& ids) { Assign(ids.data(), ids.data() + ids.size()); }
+
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  const ExprId* begin() const { return size_ <= kInline ? inline_.data() : overflow_.data(); }
+  const ExprId* end() const { return begin() + size_; }
+  std::reverse_iterator<const ExprId*> rbegin() const { return std::reverse_iterator<const ExprId*>(end()); }
+  std::reverse_iterator<const ExprId*> rend() const { return std::reverse_iterator<const ExprId*>(begin()); }
+  ExprId operator[](std::size_t i) const { return begin()[i]; }
+
+ private:
+  static constexpr std::size_t kInline = 3;
+
+  void Assign(const ExprId* first, const ExprId* last) {
+    size_ = static_cast<std::uint32_t>(last - first);
+    if (size_ <= kInline) {
+      std::copy(first, last, inline_.begin());
+    } else {
+      overflow_.assign(first, last);
+    }
+  }
+
+  std::array<ExprId, kInline> inline_{};
+  std::uint32_t size_ = 0;
+  std::vector<ExprId> overflow_;  // used only beyond kInline operands
+};
+
 struct Expr {
   ExprKind kind = ExprKind::Number;
   UnaryOp unary_op = UnaryOp::Negate;
   BinaryOp binary_op = BinaryOp::Add;
+  std::uint32_t reduction = UINT32_MAX;  // Reduction: its index in Module::reduction_iterators
   SourceSpan span;
   double number = 0;
-  std::string name;      // Name, Call, Reduction
-  std::string iterator;  // Reduction
-  SourceSpan iterator_span;
-  std::vector<ExprId> operands;
-};
-
-struct Identifier {
-  std::string text;
-  SourceSpan span;
+  std::string name;  // Name, Call, Reduction
+  Operands operands;
 };
 
 struct Import {
@@ -159,6 +195,8 @@ struct Application {
 struct Module {
   FileId file = kNoFile;
   std::vector<Expr> exprs;
+  // The iterator of each reduction, kept out of Expr since no other node needs one.
+  std::vector<Identifier> reduction_iterators;
   std::vector<Equation> equations;
   std::vector<Import> imports;
   std::vector<Function> functions;
@@ -166,6 +204,7 @@ struct Module {
   std::vector<Application> applications;
 
   const Expr& expr(ExprId id) const { return exprs[id]; }
+  const Identifier& reduction_iterator(const Expr& reduction) const { return reduction_iterators[reduction.reduction]; }
   const Equation& equation(EquationId id) const { return equations[id]; }
 };
 

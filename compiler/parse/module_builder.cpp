@@ -170,7 +170,7 @@ void ModuleBuilder::EndCall(const char* close) {
   operands_.resize(mark);
   ast::Expr& callee = module_.exprs[operands_.back()];
   callee.kind = ast::ExprKind::Call;
-  callee.operands = std::move(arguments);
+  callee.operands = ast::Operands(arguments);
   callee.span.end = Offset(close) + 1;
 }
 
@@ -258,8 +258,8 @@ void ModuleBuilder::EndReduction(const char* close) {
   expr.kind = ast::ExprKind::Reduction;
   expr.span = Span(reduction.begin, Offset(close) + 1);
   expr.name = std::move(reduction.name);
-  expr.iterator = std::move(reduction.iterator.text);
-  expr.iterator_span = reduction.iterator.span;
+  expr.reduction = static_cast<std::uint32_t>(module_.reduction_iterators.size());
+  module_.reduction_iterators.push_back(std::move(reduction.iterator));
   expr.operands = {lower, upper, body};
   AddExpr(std::move(expr));
 }

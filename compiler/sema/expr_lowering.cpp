@@ -532,7 +532,8 @@ Value ExprLowering::LowerReduction(const ast::Module& module, const ast::Expr& e
     budget_exceeded_ = true;
     return Error();
   }
-  if (!PushLoopVariable(expr.iterator, expr.iterator_span, *lower)) return Error();
+  const ast::Identifier& iterator = module.reduction_iterator(expr);
+  if (!PushLoopVariable(iterator.text, iterator.span, *lower)) return Error();
   std::vector<ir::ExprId> terms;
   terms.reserve(*upper > *lower ? static_cast<std::size_t>(*upper - *lower) : 0);
   bool ok = true;

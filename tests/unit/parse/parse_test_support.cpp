@@ -68,7 +68,8 @@ std::string Parsed::Show(ast::ExprId id) const {
     case ast::ExprKind::Index: return fmt::format("{}[{}]", operand(0), operand(1));
     case ast::ExprKind::Ddt: return fmt::format("{}.ddt", operand(0));
     case ast::ExprKind::Reduction:
-      return fmt::format("{}({} in {}..{}, {})", expr.name, expr.iterator, operand(0), operand(1), operand(2));
+      return fmt::format("{}({} in {}..{}, {})", expr.name, module.reduction_iterator(expr).text, operand(0),
+                         operand(1), operand(2));
   }
   return "?";
 }
