@@ -4,7 +4,6 @@
 #include <map>
 #include <set>
 #include <stdexcept>
-#include <unordered_set>
 
 #include "compiler/codegen/differentiate.h"
 #include "compiler/codegen/simplify.h"
@@ -231,6 +230,9 @@ LoopSolve Planner::PlanLoop(const analysis::EvaluationBlock& block) {
 }
 
 void Planner::PlanOdeRhs() {
+  std::size_t steps = 0;
+  for (const analysis::EvaluationBlock& block : analysed_.blocks) steps += block.is_loop ? 1 : block.members.size();
+  plan_.evaluate.reserve(steps);
   for (const analysis::EvaluationBlock& block : analysed_.blocks) {
     if (block.is_loop) {
       Step step;
@@ -263,20 +265,28 @@ void Planner::PlanDaeResidual() {
 template <typename VariableOf, typename TotalOf>
 SparseRow Planner::TotalDerivative(ExprId rhs, VariableOf variable_of, TotalOf total_of) {
   Simplifier simplify(plan_.graph);
-  std::map<std::uint32_t, std::vector<ExprId>> terms;
+  // (variable, term) in the order found; a stable sort groups each variable's
+  // terms without reordering them, and a flat vector allocates once per row.
+  SparseRow terms;
   for (const LeafPartial& partial : LeafPartials(simplify, rhs)) {
     const ir::Node leaf = plan_.graph.node(partial.leaf);
     std::int64_t variable = variable_of(leaf);
     if (variable != kNotAnUnknown) {
-      terms[static_cast<std::uint32_t>(variable)].push_back(partial.value);
+      terms.emplace_back(static_cast<std::uint32_t>(variable), partial.value);
     } else if (const SparseRow* total = total_of(leaf)) {
-      for (const auto& [inner, derivative] : *total) terms[inner].push_back(simplify.Mul(partial.value, derivative));
+      for (const auto& [inner, derivative] : *total) terms.emplace_back(inner, simplify.Mul(partial.value, derivative));
     }
   }
+  std::stable_sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   SparseRow row;
-  for (auto& [variable, parts] : terms) {
+  std::vector<ExprId> parts;
+  for (std::size_t first = 0; first < terms.size();) {
+    std::size_t last = first;
+    parts.clear();
+    while (last < terms.size() && terms[last].first == terms[first].first) parts.push_back(terms[last++].second);
     ExprId sum = plan_.graph.Balanced(Op::Add, parts);
-    if (!simplify.IsZero(sum)) row.emplace_back(variable, sum);
+    if (!simplify.IsZero(sum)) row.emplace_back(terms[first].first, sum);
+    first = last;
   }
   return row;
 }
@@ -287,6 +297,9 @@ void Planner::EmitJacobianEntries(std::vector<std::tuple<std::uint32_t, std::uin
   });
   runtime::SparsityPattern& pattern = plan_.shell.jacobian_pattern;
   pattern.column_starts.assign(n() + 1, 0);
+  pattern.row_indices.reserve(pattern.row_indices.size() + entries.size());
+  plan_.dense_positions.reserve(plan_.dense_positions.size() + entries.size());
+  plan_.jacobian.reserve(plan_.jacobian.size() + entries.size());
   for (const auto& [column, row, value, cj_term] : entries) {
     ++pattern.column_starts[column + 1];
     Step step;
@@ -496,15 +509,32 @@ void Planner::PlanInitialize() {
     Assign(plan_.initialize, {Buffer::U, k}, or_zero(model_.inputs[k].start), kNoExpr, inputs_at + k);
 }
 
-std::size_t CountNew(const ir::ExprGraph& graph, const Step& step, std::unordered_set<ExprId>& seen) {
+// The node ids counted so far: a stamp per node, so that starting a new chunk
+// forgets them all at once, without a hash set's allocation per node.
+class SeenNodes {
+ public:
+  explicit SeenNodes(std::size_t nodes) : stamps_(nodes, 0) {}
+  void Forget() { ++generation_; }
+  bool Insert(ExprId id) {
+    if (stamps_[id] == generation_) return false;
+    stamps_[id] = generation_;
+    return true;
+  }
+
+ private:
+  std::vector<std::uint32_t> stamps_;
+  std::uint32_t generation_ = 1;
+};
+
+std::size_t CountNew(const ir::ExprGraph& graph, const Step& step, SeenNodes& seen, std::vector<ExprId>& pending) {
   std::size_t count = 0;
-  std::vector<ExprId> pending{step.assign.value, step.assign.cj_term, step.loop.determinant};
+  pending.assign({step.assign.value, step.assign.cj_term, step.loop.determinant});
   for (const std::vector<ExprId>* list : {&step.loop.matrix, &step.loop.vector, &step.loop.solutions})
     pending.insert(pending.end(), list->begin(), list->end());
   while (!pending.empty()) {
     ExprId id = pending.back();
     pending.pop_back();
-    if (id == kNoExpr || !seen.insert(id).second) continue;
+    if (id == kNoExpr || !seen.Insert(id)) continue;
     ++count;
     const ir::Node& node = graph.node(id);
     for (int i = 0; i < ir::Arity(node.op); ++i) pending.push_back(node.operands[i]);
@@ -521,24 +551,26 @@ ModelPlan PlanModel(const AnalysedModel& analysed, bool with_jacobians) {
 std::vector<std::vector<Step>> SplitIntoChunks(const ir::ExprGraph& graph, const std::vector<Step>& steps,
                                                std::size_t budget) {
   std::vector<std::vector<Step>> chunks;
-  std::unordered_set<ExprId> seen;
+  SeenNodes seen(graph.size());
+  std::vector<ExprId> pending;
   std::size_t used = 0;
   for (const Step& step : steps) {
     if (chunks.empty() || used >= budget) {
       chunks.emplace_back();
-      seen.clear();
+      seen.Forget();
       used = 0;
     }
-    used += CountNew(graph, step, seen);
+    used += CountNew(graph, step, seen, pending);
     chunks.back().push_back(step);
   }
   return chunks;
 }
 
 std::size_t CountNodes(const ir::ExprGraph& graph, const std::vector<Step>& steps) {
-  std::unordered_set<ExprId> seen;
+  SeenNodes seen(graph.size());
+  std::vector<ExprId> pending;
   std::size_t count = 0;
-  for (const Step& step : steps) count += CountNew(graph, step, seen);
+  for (const Step& step : steps) count += CountNew(graph, step, seen, pending);
   return count;
 }
 
