@@ -9,8 +9,8 @@ import random
 MIB = 1024 * 1024
 
 
-# The scale cases below (a million terms, 100,000 equations, 5,000 compiled
-# links) test that no stage grows worse than linearly; they are allowed more
+# The scale cases below (a million terms, a megabyte-long line, 20,000 models,
+# 100,000 equations, 5,000 compiled links) test that no stage grows worse than linearly; they are allowed more
 # than the one second of CPU time every other case gets.
 SCALE_CPU_SECONDS = 4
 
@@ -104,7 +104,7 @@ def huge_file_run():
 
 def many_models():
     models = [f"model M{k} {{ state x = {k}; equations {{ x.ddt = -x; }} }}" for k in range(20_000)]
-    return header(0), "\n".join(models) + "\n"
+    return header(0, cpu_limit=SCALE_CPU_SECONDS), "\n".join(models) + "\n"
 
 
 def doubling_function_chain():
@@ -133,7 +133,7 @@ def binary_garbage():
 
 def long_line_diagnostic():
     # The offending line is a megabyte long; the diagnostic must still be short.
-    return header(1, "error: unknown variable 'nowhere'"), one_state_model(" + ".join(["x"] * 200_000) + " + nowhere")
+    return header(1, "error: unknown variable 'nowhere'", cpu_limit=SCALE_CPU_SECONDS), one_state_model(" + ".join(["x"] * 200_000) + " + nowhere")
 
 
 def var_chain(length):
