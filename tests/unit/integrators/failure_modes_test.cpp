@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include "tests/unit/integrators/failure_support.h"
 #include "tests/unit/integrators/integrator_harness.h"
 #include "tests/unit/integrators/test_models.h"
 
@@ -19,18 +20,6 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using ::testing::StartsWith;
 using ::testing::Values;
-
-const runtime::IntegrationFailure& FailureOf(const RunResult& result) {
-  EXPECT_FALSE(result.status.ok());
-  return result.status.failure();
-}
-
-RunSettings Settings(double stop_time, double time_step) {
-  RunSettings settings;
-  settings.stop_time = stop_time;
-  settings.time_step = time_step;
-  return settings;
-}
 
 void ExpectFiniteState(const RunResult& result) {
   for (double value : result.y) EXPECT_TRUE(std::isfinite(value)) << value;

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/unit/integrators/failure_support.h"
 #include "tests/unit/integrators/integrator_harness.h"
 #include "tests/unit/integrators/test_models.h"
 
@@ -11,18 +12,6 @@ namespace cdpm::test {
 namespace {
 
 using ::testing::HasSubstr;
-
-const runtime::IntegrationFailure& FailureOf(const RunResult& result) {
-  EXPECT_FALSE(result.status.ok());
-  return result.status.failure();
-}
-
-RunSettings Settings(double stop_time, double time_step) {
-  RunSettings settings;
-  settings.stop_time = stop_time;
-  settings.time_step = time_step;
-  return settings;
-}
 
 TEST(Failure, TooMuchWorkNamesMaxNumSteps) {
   // ROBER is stiff: the Adams formulas need far more than 500 steps to 1e5.
@@ -84,34 +73,6 @@ TEST(Failure, ConvergenceTestFailuresWithAWrongJacobian) {
   EXPECT_EQ(failure.reason, "convergence test failures");
   EXPECT_THAT(failure.remedy, HasSubstr("IDA"));
 }
-
-class NonFiniteModel : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(NonFiniteModel, NamesTheUnknownAndTheTime) {
-  const RunResult result = RunAlgorithm(GetParam(), NanAfterHalfSecondModel(), Settings(1, 0.01));
-  const runtime::IntegrationFailure& failure = FailureOf(result);
-  EXPECT_EQ(failure.algorithm, GetParam());
-  EXPECT_EQ(failure.reason, "the model produced NaN or infinity in y[0] (x)");
-  EXPECT_NEAR(failure.time, 0.5, 0.011);
-  EXPECT_LE(result.time, 0.5);
-}
-
-INSTANTIATE_TEST_SUITE_P(Algorithms, NonFiniteModel,
-                         ::testing::Values("Euler", "RungeKutta4", "CashKarp", "DormandPrince", "BulirschStoer",
-                                           "Rosenbrock4", "CvodeAdams", "CvodeBDF"),
-                         [](const auto& info) { return std::string(info.param); });
-
-class LoopFailure : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(LoopFailure, ReportsTheModelStatus) {
-  const RunResult result = RunAlgorithm(GetParam(), LoopFailsAfterHalfSecondModel(), Settings(1, 0.01));
-  const runtime::IntegrationFailure& failure = FailureOf(result);
-  EXPECT_EQ(failure.reason, "algebraic loop solve did not converge");
-  EXPECT_NEAR(failure.time, 0.5, 0.011);
-}
-
-INSTANTIATE_TEST_SUITE_P(Algorithms, LoopFailure, ::testing::Values("Heun", "Fehlberg78", "CvodeBDF"),
-                         [](const auto& info) { return std::string(info.param); });
 
 TEST(Failure, InconsistentDaeStartIsReportedByIda) {
   const RunResult result = RunAlgorithm("IDA", UnsolvableAlgebraicModel(), Settings(1, 0.1));
