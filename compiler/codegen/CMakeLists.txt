@@ -7,6 +7,7 @@ add_library(cdpm_codegen
   simplify.cpp
   differentiate.cpp
   model_plan.cpp
+  reroll.cpp
   ir_emitter.cpp
   compile_model.cpp
   emit_native.cpp)

@@ -47,6 +47,15 @@ void EmitInParallel(const ModelPlan& plan, const ChunkedPlan& chunks, std::vecto
   for (std::thread& worker : workers) worker.join();
 }
 
+// Expression nodes of the generated evaluation and Jacobian code, a folded
+// run counted once: what decides how long instruction selection takes.
+std::size_t CodeSize(const ModelPlan& plan, const ChunkedPlan& chunks) {
+  std::size_t nodes = 0;
+  for (const auto* group : {&chunks.evaluate, &chunks.jacobian})
+    for (const std::vector<Step>& chunk : *group) nodes += CountNodes(plan.graph, chunk);
+  return nodes;
+}
+
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -81,8 +90,8 @@ llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedMode
     return llvm::createStringError(llvm::inconvertibleErrorCode(), "cannot compile model '%s': %s",
                                    analysed.model.name.c_str(), error.what());
   }
-  ChunkedPlan chunks = ChunkPlan(plan, options.chunk_budget);
-  std::size_t nodes = CountNodes(plan.graph, plan.evaluate) + CountNodes(plan.graph, plan.jacobian);
+  ChunkedPlan chunks = ChunkPlan(plan, options.chunk_budget, options.reroll);
+  std::size_t nodes = CodeSize(plan, chunks);
   statistics.plan_seconds = SecondsSince(start);
   statistics.expression_nodes = nodes;
 

@@ -28,6 +28,8 @@ struct CompileOptions {
   // Jacobians cost compile time that grows with their nonzeros (a chain of
   // n derivatives has n^2/2); leave them out when no algorithm uses them.
   bool jacobians = true;
+  // Uniform runs of equations, as `for` loops over arrays write them, become loops.
+  bool reroll = true;
   CompileStatistics* statistics = nullptr;  // filled in when set
 };
 

@@ -5,8 +5,13 @@
 #include <llvm/IR/Intrinsics.h>
 
 #include <algorithm>
+#include <climits>
+#include <functional>
+#include <optional>
 #include <stdexcept>
 #include <unordered_map>
+
+#include "compiler/codegen/reroll.h"
 
 namespace cdpm::codegen {
 
@@ -86,12 +91,22 @@ class ModuleEmitter {
   bool IsPresetConstant(const Step& step) const;
   void EmitPresetConstants(const std::vector<Step>& steps, std::size_t first, std::size_t count);
   void EmitAssignment(const Assignment& assignment);
+  llvm::Value* WithCjTerm(const Assignment& assignment, llvm::Value* value, llvm::Value* cj_term);
   void EmitLoop(const LoopSolve& loop);
+  void EmitRepetition(const Repetition& repetition);
+  void HoistInvariants(const Repetition& repetition, const std::unordered_map<ExprId, bool>& moves);
+  llvm::Value* EmitIteration(ExprId root, llvm::Value* k, const Repetition& repetition,
+                             const std::unordered_map<ExprId, bool>& moves,
+                             std::unordered_map<ExprId, llvm::Value*>& values);
+  template <typename Body>
+  void CountedLoop(std::uint64_t count, const char* name, Body body);
+  std::optional<Slot> MemorySlot(ExprId id) const;
   llvm::Value* Emit(ExprId root);
   llvm::Value* EmitOp(const ir::Node& node, llvm::Value* a, llvm::Value* b, llvm::Value* c);
   llvm::Value* AsDouble(llvm::Value* value);
   llvm::Value* AsBool(llvm::Value* value);
   llvm::Value* Pointer(Slot slot);
+  llvm::Value* DisplacedPointer(Slot slot, std::int64_t stride, llvm::Value* k);
   llvm::Value* EntryAlloca(llvm::Type* type, std::size_t count);
   llvm::BasicBlock* ReturnBlock(int status);
 
@@ -170,6 +185,29 @@ llvm::Value* ModuleEmitter::Pointer(Slot slot) {
   return b_.CreateConstInBoundsGEP1_64(Double(), function_->getArg(ArgumentOf(slot.buffer)), slot.index);
 }
 
+// The slot of element k of a run whose element 0 is at `slot`.
+llvm::Value* ModuleEmitter::DisplacedPointer(Slot slot, std::int64_t stride, llvm::Value* k) {
+  llvm::Value* offset = stride == 1 ? k : b_.CreateMul(k, llvm::ConstantInt::getSigned(b_.getInt64Ty(), stride));
+  llvm::Value* index = slot.index == 0 ? offset : b_.CreateAdd(b_.getInt64(slot.index), offset);
+  return b_.CreateInBoundsGEP(Double(), function_->getArg(ArgumentOf(slot.buffer)), index);
+}
+
+template <typename Body>
+void ModuleEmitter::CountedLoop(std::uint64_t count, const char* name, Body body) {
+  llvm::BasicBlock* before = b_.GetInsertBlock();
+  llvm::BasicBlock* loop = llvm::BasicBlock::Create(context_, name, function_);
+  llvm::BasicBlock* done = llvm::BasicBlock::Create(context_, std::string(name) + "_done", function_);
+  b_.CreateBr(loop);
+  b_.SetInsertPoint(loop);
+  llvm::PHINode* k = b_.CreatePHI(b_.getInt64Ty(), 2);
+  k->addIncoming(b_.getInt64(0), before);
+  body(static_cast<llvm::Value*>(k));
+  llvm::Value* next = b_.CreateAdd(k, b_.getInt64(1));
+  k->addIncoming(next, b_.GetInsertBlock());
+  b_.CreateCondBr(b_.CreateICmpULT(next, b_.getInt64(count)), loop, done);
+  b_.SetInsertPoint(done);
+}
+
 llvm::Value* ModuleEmitter::EntryAlloca(llvm::Type* type, std::size_t count) {
   llvm::IRBuilder<> entry(&function_->getEntryBlock(), function_->getEntryBlock().begin());
   return entry.CreateAlloca(type, b_.getInt32(static_cast<std::uint32_t>(count)));
@@ -242,6 +280,17 @@ llvm::Value* ModuleEmitter::EmitOp(const ir::Node& node, llvm::Value* a, llvm::V
   }
 }
 
+// Where a leaf or a derived parameter is read from; nothing for constants,
+// time and computed values.
+std::optional<Slot> ModuleEmitter::MemorySlot(ExprId id) const {
+  const ir::Node& node = plan_.graph.node(id);
+  if (node.op == Op::Constant || node.op == Op::Time) return std::nullopt;
+  if (auto derived = plan_.derived_slot.find(id); hoisting_ && derived != plan_.derived_slot.end())
+    return Slot{Buffer::P, static_cast<std::uint32_t>(plan_.shell.parameter_count + derived->second)};
+  if (ir::IsLeaf(node.op)) return plan_.LeafSlot(node);
+  return std::nullopt;
+}
+
 llvm::Value* ModuleEmitter::Emit(ExprId root) {
   if (auto found = cache_.find(root); found != cache_.end()) return found->second;
   std::vector<std::pair<ExprId, bool>> pending{{root, false}};
@@ -254,11 +303,8 @@ llvm::Value* ModuleEmitter::Emit(ExprId root) {
       cache_[id] = llvm::ConstantFP::get(Double(), node.value);
     } else if (node.op == Op::Time) {
       cache_[id] = function_->getArg(kTime);
-    } else if (auto derived = plan_.derived_slot.find(id); hoisting_ && derived != plan_.derived_slot.end()) {
-      Slot slot{Buffer::P, static_cast<std::uint32_t>(plan_.shell.parameter_count + derived->second)};
-      cache_[id] = b_.CreateLoad(Double(), Pointer(slot));
-    } else if (ir::IsLeaf(node.op)) {
-      cache_[id] = b_.CreateLoad(Double(), Pointer(plan_.LeafSlot(node)));
+    } else if (std::optional<Slot> slot = MemorySlot(id)) {
+      cache_[id] = b_.CreateLoad(Double(), Pointer(*slot));
     } else if (!operands_ready) {
       pending.push_back({id, true});
       for (int i = 0; i < ir::Arity(node.op); ++i)
@@ -282,12 +328,8 @@ void ModuleEmitter::EmitAssignment(const Assignment& assignment) {
     b_.CreateCondBr(b_.CreateICmpNE(flag, b_.getInt8(0)), after, assign);
     b_.SetInsertPoint(assign);
   }
-  llvm::Value* value = AsDouble(Emit(assignment.value));
-  if (assignment.cj_term != kNoExpr) {
-    llvm::Value* cj_part = b_.CreateFMul(function_->getArg(kCj), AsDouble(Emit(assignment.cj_term)));
-    const ir::Node& plain = plan_.graph.node(assignment.value);
-    value = plain.op == Op::Constant && plain.value == 0.0 ? cj_part : b_.CreateFAdd(value, cj_part);
-  }
+  llvm::Value* cj_term = assignment.cj_term == kNoExpr ? nullptr : Emit(assignment.cj_term);
+  llvm::Value* value = WithCjTerm(assignment, Emit(assignment.value), cj_term);
   b_.CreateStore(value, Pointer(assignment.target));
   if (after) {
     b_.CreateBr(after);
@@ -296,6 +338,13 @@ void ModuleEmitter::EmitAssignment(const Assignment& assignment) {
   } else if (assignment.defines != kNoExpr) {
     cache_[assignment.defines] = value;
   }
+}
+
+llvm::Value* ModuleEmitter::WithCjTerm(const Assignment& assignment, llvm::Value* value, llvm::Value* cj_term) {
+  if (!cj_term) return AsDouble(value);
+  llvm::Value* cj_part = b_.CreateFMul(function_->getArg(kCj), AsDouble(cj_term));
+  const ir::Node& plain = plan_.graph.node(assignment.value);
+  return plain.op == Op::Constant && plain.value == 0.0 ? cj_part : b_.CreateFAdd(AsDouble(value), cj_part);
 }
 
 void ModuleEmitter::EmitLoop(const LoopSolve& loop) {
@@ -395,11 +444,101 @@ void ModuleEmitter::EmitLoop(const LoopSolve& loop) {
   cache_.clear();
 }
 
+// Whether each value of the body depends on the iteration: it does when
+// anything it reads from memory moves.
+std::unordered_map<ExprId, bool> MovingValues(const ir::ExprGraph& graph, const Repetition& repetition,
+                                              const std::function<bool(ExprId)>& reads_memory) {
+  std::unordered_map<ExprId, bool> moves;
+  auto stride_is_nonzero = [&](ExprId id) {
+    auto found = std::lower_bound(repetition.moving.begin(), repetition.moving.end(), std::make_pair(id, INT64_MIN));
+    return found != repetition.moving.end() && found->first == id;
+  };
+  std::vector<std::pair<ExprId, bool>> pending;
+  for (const Assignment& assignment : repetition.body)
+    for (ExprId root : {assignment.value, assignment.cj_term})
+      if (root != kNoExpr) pending.push_back({root, false});
+  while (!pending.empty()) {
+    auto [id, operands_ready] = pending.back();
+    pending.pop_back();
+    if (moves.count(id)) continue;
+    const ir::Node& node = graph.node(id);
+    if (reads_memory(id) || ir::IsLeaf(node.op)) {
+      moves[id] = stride_is_nonzero(id);
+    } else if (!operands_ready) {
+      pending.push_back({id, true});
+      for (int i = 0; i < ir::Arity(node.op); ++i) pending.push_back({node.operands[i], false});
+    } else {
+      bool any = false;
+      for (int i = 0; i < ir::Arity(node.op); ++i) any = any || moves.at(node.operands[i]);
+      moves[id] = any;
+    }
+  }
+  return moves;
+}
+
+// Values that stay the same in every iteration are computed once, before the loop.
+void ModuleEmitter::HoistInvariants(const Repetition& repetition, const std::unordered_map<ExprId, bool>& moves) {
+  for (const Assignment& assignment : repetition.body)
+    for (ExprId root : {assignment.value, assignment.cj_term})
+      if (root != kNoExpr && !moves.at(root)) Emit(root);
+  for (const auto& [id, moving] : moves) {
+    const ir::Node& node = plan_.graph.node(id);
+    if (!moving || MemorySlot(id) || ir::IsLeaf(node.op)) continue;
+    for (int i = 0; i < ir::Arity(node.op); ++i)
+      if (!moves.at(node.operands[i])) Emit(node.operands[i]);
+  }
+}
+
+llvm::Value* ModuleEmitter::EmitIteration(ExprId root, llvm::Value* k, const Repetition& repetition,
+                                          const std::unordered_map<ExprId, bool>& moves,
+                                          std::unordered_map<ExprId, llvm::Value*>& values) {
+  std::vector<std::pair<ExprId, bool>> pending{{root, false}};
+  while (!pending.empty()) {
+    auto [id, operands_ready] = pending.back();
+    pending.pop_back();
+    if (values.count(id)) continue;
+    const ir::Node& node = plan_.graph.node(id);
+    if (!moves.at(id)) {
+      values[id] = cache_.at(id);
+    } else if (std::optional<Slot> slot = MemorySlot(id)) {
+      auto found = std::lower_bound(repetition.moving.begin(), repetition.moving.end(), std::make_pair(id, INT64_MIN));
+      values[id] = b_.CreateLoad(Double(), DisplacedPointer(*slot, found->second, k));
+    } else if (!operands_ready) {
+      pending.push_back({id, true});
+      for (int i = 0; i < ir::Arity(node.op); ++i) pending.push_back({node.operands[i], false});
+    } else {
+      llvm::Value* operands[3] = {nullptr, nullptr, nullptr};
+      for (int i = 0; i < ir::Arity(node.op); ++i) operands[i] = values.at(node.operands[i]);
+      values[id] = EmitOp(node, operands[0], operands[1], operands[2]);
+    }
+  }
+  return values.at(root);
+}
+
+// One loop for the whole run. Each iteration reads and writes memory in the
+// order of the unrolled steps, so values one iteration stores are there for
+// the next; only the invariant part is computed before the loop.
+void ModuleEmitter::EmitRepetition(const Repetition& repetition) {
+  std::unordered_map<ExprId, bool> moves =
+      MovingValues(plan_.graph, repetition, [&](ExprId id) { return MemorySlot(id).has_value(); });
+  HoistInvariants(repetition, moves);
+  CountedLoop(repetition.count, "repeat", [&](llvm::Value* k) {
+    std::unordered_map<ExprId, llvm::Value*> values;
+    for (std::size_t r = 0; r < repetition.body.size(); ++r) {
+      const Assignment& assignment = repetition.body[r];
+      llvm::Value* cj_term =
+          assignment.cj_term == kNoExpr ? nullptr : EmitIteration(assignment.cj_term, k, repetition, moves, values);
+      llvm::Value* value = WithCjTerm(assignment, EmitIteration(assignment.value, k, repetition, moves, values), cj_term);
+      b_.CreateStore(value, DisplacedPointer(assignment.target, repetition.target_strides[r], k));
+    }
+  });
+}
+
 void ModuleEmitter::EmitStep(const Step& step) {
-  if (step.kind == Step::Kind::Loop) {
-    EmitLoop(step.loop);
-  } else {
-    EmitAssignment(step.assign);
+  switch (step.kind) {
+    case Step::Kind::Loop: EmitLoop(step.loop); break;
+    case Step::Kind::Repeat: EmitRepetition(step.repeat); break;
+    case Step::Kind::Assign: EmitAssignment(step.assign); break;
   }
 }
 
@@ -428,23 +567,14 @@ void ModuleEmitter::EmitPresetConstants(const std::vector<Step>& steps, std::siz
     return b_.CreateInBoundsGEP(global->getValueType(), global, {b_.getInt64(0), k});
   };
   llvm::Value* target = function_->getArg(ArgumentOf(steps[first].assign.target.buffer));
-  llvm::BasicBlock* before = b_.GetInsertBlock();
-  llvm::BasicBlock* loop = llvm::BasicBlock::Create(context_, "fill", function_);
-  llvm::BasicBlock* done = llvm::BasicBlock::Create(context_, "filled", function_);
-  b_.CreateBr(loop);
-  b_.SetInsertPoint(loop);
-  llvm::PHINode* k = b_.CreatePHI(b_.getInt64Ty(), 2);
-  k->addIncoming(b_.getInt64(0), before);
-  llvm::Value* slot = b_.CreateInBoundsGEP(Double(), target, b_.CreateLoad(b_.getInt64Ty(), element(index_table, k)));
-  llvm::Value* flag = b_.CreateLoad(
-      b_.getInt8Ty(), b_.CreateInBoundsGEP(b_.getInt8Ty(), function_->getArg(kPreset),
-                                           b_.CreateLoad(b_.getInt64Ty(), element(flag_table, k))));
-  llvm::Value* value = b_.CreateLoad(Double(), element(value_table, k));
-  b_.CreateStore(b_.CreateSelect(b_.CreateICmpNE(flag, b_.getInt8(0)), b_.CreateLoad(Double(), slot), value), slot);
-  llvm::Value* next = b_.CreateAdd(k, b_.getInt64(1));
-  k->addIncoming(next, loop);
-  b_.CreateCondBr(b_.CreateICmpULT(next, b_.getInt64(count)), loop, done);
-  b_.SetInsertPoint(done);
+  CountedLoop(count, "fill", [&](llvm::Value* k) {
+    llvm::Value* slot = b_.CreateInBoundsGEP(Double(), target, b_.CreateLoad(b_.getInt64Ty(), element(index_table, k)));
+    llvm::Value* flag = b_.CreateLoad(
+        b_.getInt8Ty(), b_.CreateInBoundsGEP(b_.getInt8Ty(), function_->getArg(kPreset),
+                                             b_.CreateLoad(b_.getInt64Ty(), element(flag_table, k))));
+    llvm::Value* value = b_.CreateLoad(Double(), element(value_table, k));
+    b_.CreateStore(b_.CreateSelect(b_.CreateICmpNE(flag, b_.getInt8(0)), b_.CreateLoad(Double(), slot), value), slot);
+  });
   cache_.clear();
 }
 
@@ -581,20 +711,12 @@ void ModuleEmitter::DefineJacobian(bool dense) {
       llvm::Constant* table = llvm::ConstantDataArray::get(context_, positions);
       auto* global = new llvm::GlobalVariable(*module_, table->getType(), true, llvm::GlobalValue::InternalLinkage, table,
                                               plan_.symbol_prefix + "dense_positions");
-      llvm::BasicBlock* before = b_.GetInsertBlock();
-      llvm::BasicBlock* loop = llvm::BasicBlock::Create(context_, "scatter", f);
-      llvm::BasicBlock* done = llvm::BasicBlock::Create(context_, "scattered", f);
-      b_.CreateBr(loop);
-      b_.SetInsertPoint(loop);
-      llvm::PHINode* k = b_.CreatePHI(b_.getInt64Ty(), 2);
-      k->addIncoming(b_.getInt64(0), before);
-      llvm::Value* position = b_.CreateLoad(b_.getInt64Ty(), b_.CreateInBoundsGEP(table->getType(), global, {b_.getInt64(0), k}));
-      llvm::Value* value = b_.CreateLoad(d, b_.CreateInBoundsGEP(d, values, k));
-      b_.CreateStore(value, b_.CreateInBoundsGEP(d, jac, position));
-      llvm::Value* next = b_.CreateAdd(k, b_.getInt64(1));
-      k->addIncoming(next, loop);
-      b_.CreateCondBr(b_.CreateICmpULT(next, b_.getInt64(nonzeros)), loop, done);
-      b_.SetInsertPoint(done);
+      CountedLoop(nonzeros, "scatter", [&](llvm::Value* k) {
+        llvm::Value* position =
+            b_.CreateLoad(b_.getInt64Ty(), b_.CreateInBoundsGEP(table->getType(), global, {b_.getInt64(0), k}));
+        llvm::Value* value = b_.CreateLoad(d, b_.CreateInBoundsGEP(d, values, k));
+        b_.CreateStore(value, b_.CreateInBoundsGEP(d, jac, position));
+      });
     }
   }
   b_.CreateRet(b_.getInt32(runtime::kModelOk));
@@ -661,11 +783,12 @@ std::unique_ptr<llvm::Module> ModuleEmitter::Run() {
 
 }  // namespace
 
-ChunkedPlan ChunkPlan(const ModelPlan& plan, std::size_t budget) {
+ChunkedPlan ChunkPlan(const ModelPlan& plan, std::size_t budget, bool reroll) {
+  auto folded = [&](const std::vector<Step>& steps) { return reroll ? RerollUniformRuns(plan, steps) : steps; };
   ChunkedPlan chunks;
   chunks.initialize = SplitIntoChunks(plan.graph, plan.initialize, budget);
-  chunks.evaluate = SplitIntoChunks(plan.graph, plan.evaluate, budget);
-  chunks.jacobian = SplitIntoChunks(plan.graph, plan.jacobian, budget);
+  chunks.evaluate = SplitIntoChunks(plan.graph, folded(plan.evaluate), budget);
+  chunks.jacobian = SplitIntoChunks(plan.graph, folded(plan.jacobian), budget);
   return chunks;
 }
 

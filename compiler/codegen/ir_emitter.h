@@ -25,7 +25,8 @@ struct ChunkedPlan {
   std::vector<std::vector<Step>> initialize, evaluate, jacobian;
 };
 
-ChunkedPlan ChunkPlan(const ModelPlan& plan, std::size_t budget);
+// With `reroll`, uniform runs of evaluate and Jacobian steps become loops (compiler/codegen/reroll.h).
+ChunkedPlan ChunkPlan(const ModelPlan& plan, std::size_t budget, bool reroll = true);
 
 enum class ChunkGroup { Initialize, Evaluate, Jacobian };
 struct ChunkRef {

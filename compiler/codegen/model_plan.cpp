@@ -529,6 +529,10 @@ class SeenNodes {
 std::size_t CountNew(const ir::ExprGraph& graph, const Step& step, SeenNodes& seen, std::vector<ExprId>& pending) {
   std::size_t count = 0;
   pending.assign({step.assign.value, step.assign.cj_term, step.loop.determinant});
+  for (const Assignment& assignment : step.repeat.body) {
+    pending.push_back(assignment.value);
+    pending.push_back(assignment.cj_term);
+  }
   for (const std::vector<ExprId>* list : {&step.loop.matrix, &step.loop.vector, &step.loop.solutions})
     pending.insert(pending.end(), list->begin(), list->end());
   while (!pending.empty()) {
@@ -539,7 +543,7 @@ std::size_t CountNew(const ir::ExprGraph& graph, const Step& step, SeenNodes& se
     const ir::Node& node = graph.node(id);
     for (int i = 0; i < ir::Arity(node.op); ++i) pending.push_back(node.operands[i]);
   }
-  return count + 1;  // the store
+  return count + 1 + step.repeat.body.size();  // the stores
 }
 
 }  // namespace

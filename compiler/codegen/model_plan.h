@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "compiler/analysis/analysed_model.h"
@@ -52,10 +53,22 @@ struct LoopSolve {
   std::uint32_t columns = 1;
 };
 
+// The same assignments repeated `count` times over evenly spaced slots, as a
+// uniform `for` loop over arrays produces them. Iteration k runs `body` with
+// every slot in `moving` (a leaf or a derived parameter of `body`) and the
+// target of body[r] displaced by k times its stride; every other slot stays.
+struct Repetition {
+  std::vector<Assignment> body;
+  std::vector<std::int64_t> target_strides;                  // one per body assignment
+  std::vector<std::pair<ir::ExprId, std::int64_t>> moving;  // sorted by id
+  std::uint32_t count = 0;
+};
+
 struct Step {
-  enum class Kind : std::uint8_t { Assign, Loop } kind = Kind::Assign;
+  enum class Kind : std::uint8_t { Assign, Loop, Repeat } kind = Kind::Assign;
   Assignment assign;
   LoopSolve loop;
+  Repetition repeat;
 };
 
 struct ModelPlan {
