@@ -150,5 +150,67 @@ model Coupled {
   }
 }
 
+// Uniform `for` equations over arrays, as the language writes them, become
+// loops; the folded code must still agree with the reference evaluator.
+TEST(FrontEnd, UniformForEquationsBecomeLoopsThatMatchTheReference) {
+  std::unique_ptr<Loaded> loaded = Load(R"(
+model Rod {
+  const N = 60;
+  parameter k = 0.4, c = 1.5;
+  state T[N] = 1;
+  var flux[N - 1], heat[N];
+  output mean;
+  equations {
+    for i in 0..N-1 {
+      flux[i] = k*(T[i] - T[i+1]) * (1 + 0.1*tanh(T[i]));
+    }
+    for i in 0..N {
+      heat[i] = c*exp(-T[i]^2) - 0.05*T[i];
+    }
+    T[0].ddt = -flux[0] + heat[0];
+    for i in 1..N-1 {
+      T[i].ddt = flux[i-1] - flux[i] + heat[i];
+    }
+    T[N-1].ddt = flux[N-2] + heat[N-1];
+    mean = sum(i in 0..N, T[i]) / N;
+  }
+}
+)");
+  ASSERT_TRUE(loaded->program) << "the source does not load";
+  const ir::ResolvedModel& model = loaded->program->models.at(0);
+  std::optional<analysis::AnalysedModel> analysed = analysis::Analyse(model, ir::SolverType::Auto, *loaded->diagnostics);
+  ASSERT_TRUE(analysed);
+  codegen::CompileStatistics folded, unrolled;
+  codegen::CompileOptions options;
+  // The Jacobian stays unrolled: d flux[i] / d T[i+1] shares k*(1 + 0.1*tanh(T[i]))
+  // with d flux[i] / d T[i], so each column shares work with the next.
+  options.jacobians = false;
+  options.statistics = &folded;
+  runtime::CompiledModel compiled = CompileOrFail(*analysed, options);
+  options.reroll = false;
+  options.statistics = &unrolled;
+  CompileOrFail(*analysed, options);
+  ASSERT_NE(compiled.ode_rhs, nullptr);
+  // Unrolled, 60 fluxes, heats and derivatives are 180 computations; folded, three loops.
+  EXPECT_LT(folded.ir_instructions * 3, unrolled.ir_instructions);
+
+  const std::size_t n = compiled.unknown_count;
+  std::vector<double> p(compiled.parameter_storage), y(n), yp(n), u;
+  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr), runtime::kModelOk);
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> value(-1.2, 1.2);
+  for (int trial = 0; trial < 20; ++trial) {
+    for (double& entry : y) entry = value(random);
+    std::vector<double> ydot(n), out(1);
+    ASSERT_EQ(compiled.ode_rhs(0.0, y.data(), p.data(), u.data(), ydot.data(), out.data()), runtime::kModelOk);
+    EvaluationPoint point;
+    point.states = y;
+    point.parameters = {p[0], p[1]};
+    ReferenceEvaluator reference(model, point);
+    for (std::uint32_t i = 0; i < n; ++i) EXPECT_TRUE(WithinOneUlp(ydot[i], reference.Derivative(i))) << i;
+    EXPECT_TRUE(WithinOneUlp(out[0], reference.Defined(static_cast<std::uint32_t>(model.defined.size() - 1))));
+  }
+}
+
 }  // namespace
 }  // namespace cdpm::testing
