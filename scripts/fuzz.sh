@@ -16,9 +16,7 @@ CDPM_SANITIZE_BUILD_DIR="$build_dir" "$repo_root/scripts/sanitized_build.sh" "${
 seeds="$build_dir/seeds"
 "$repo_root/tests/fuzz/make_seed_corpus.sh" "$seeds"
 
-export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1}"
-export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$repo_root/tests/lsan.supp:print_suppressions=0}"
-export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
+source "$repo_root/scripts/sanitizer_env.sh"
 
 failed=0
 summary=()

@@ -13,11 +13,7 @@ started=$SECONDS
 CDPM_SANITIZE_BUILD_DIR="$build_dir" "$repo_root/scripts/sanitized_build.sh"
 built=$SECONDS
 
-# LLVM keeps some of its global state alive until exit on purpose; those
-# reports are suppressed by name in tests/lsan.supp, nothing else is.
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0"
-export LSAN_OPTIONS="suppressions=$repo_root/tests/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+source "$repo_root/scripts/sanitizer_env.sh"
 # The hostile-input runner widens its CPU-time and memory limits for the
 # sanitizers' slowdown and shadow memory.
 export CDPM_TEST_SANITIZED=1

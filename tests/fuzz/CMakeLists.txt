@@ -1,5 +1,5 @@
 # libFuzzer targets: only with -DCDPM_BUILD_FUZZERS=ON and clang
-# (scripts/fuzz.sh configures such a build in build-fuzz).
+# (scripts/sanitized_build.sh configures such a build in build-sanitize).
 if(NOT CDPM_BUILD_FUZZERS)
   return()
 endif()
@@ -28,14 +28,16 @@ cdpm_add_fuzzer(codegen_fuzzer cdpm_sema cdpm_analysis cdpm_codegen cdpm_runtime
 add_custom_target(cdpm_fuzzers DEPENDS parse_fuzzer check_fuzzer codegen_fuzzer)
 
 # Every checked-in input, the fuzzers' finds among them, runs once through
-# each target: a crash found once stays fixed.
+# each target: a crash found once stays fixed. They run with the sanitizer
+# options of scripts/sanitizer_env.sh, under scripts/sanitize.sh or not.
 file(GLOB_RECURSE cdpm_fuzz_replay_inputs CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/tests/hostile/*.cdpm ${PROJECT_SOURCE_DIR}/examples/*.cdpm ${PROJECT_SOURCE_DIR}/stdlib/*.cdpm)
 # Inputs that import a device test the loader's read limit, which the
 # hostile-input tests cover; here they would only stop the replay.
 list(FILTER cdpm_fuzz_replay_inputs EXCLUDE REGEX "endless_device")
 foreach(fuzzer parse_fuzzer check_fuzzer codegen_fuzzer)
-  add_test(NAME fuzz.${fuzzer}.replay COMMAND ${fuzzer} -timeout=10 ${cdpm_fuzz_replay_inputs})
-  set_tests_properties(fuzz.${fuzzer}.replay PROPERTIES LABELS fuzz TIMEOUT 300
-                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp")
+  add_test(NAME fuzz.${fuzzer}.replay
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/sanitizer_env.sh $<TARGET_FILE:${fuzzer}> -timeout=10
+                   ${cdpm_fuzz_replay_inputs})
+  set_tests_properties(fuzz.${fuzzer}.replay PROPERTIES LABELS fuzz TIMEOUT 300)
 endforeach()
