@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cstring>
 #include <optional>
 
@@ -61,21 +62,25 @@ bool Displacement(const Shape& a, const Shape& b, std::vector<std::int64_t>& str
 class Shaper {
  public:
   explicit Shaper(const ModelPlan& plan)
-      : plan_(plan), stamp_(plan.graph.size(), 0), position_(plan.graph.size(), 0) {}
+      : plan_(plan), stamp_(plan.graph.size(), 0), position_(plan.graph.size(), 0), derived_(plan.graph.size(), kNoEntry) {
+    for (const auto& [id, slot] : plan.derived_slot) derived_[id] = slot;
+  }
 
-  Shape Of(const Step& step) {
-    Shape shape;
-    if (step.kind != Step::Kind::Assign || step.assign.unless_preset >= 0) return shape;
+  // Refills `shape`, reusing its storage.
+  void Of(const Step& step, Shape& shape) {
+    shape.foldable = false;
+    shape.entries.clear();
+    shape.cj_root = kNoEntry;
+    if (step.kind != Step::Kind::Assign || step.assign.unless_preset >= 0) return;
     ++generation_;
-    if (!Walk(step.assign.value, shape)) return {};
+    if (!Walk(step.assign.value, shape)) return;
     shape.value_root = position_[step.assign.value];
     if (step.assign.cj_term != kNoExpr) {
-      if (!Walk(step.assign.cj_term, shape)) return {};
+      if (!Walk(step.assign.cj_term, shape)) return;
       shape.cj_root = position_[step.assign.cj_term];
     }
     shape.target = step.assign.target;
     shape.foldable = true;
-    return shape;
   }
 
  private:
@@ -87,9 +92,9 @@ class Shaper {
       return true;
     }
     if (node.op == Op::Time) return true;
-    if (auto derived = plan_.derived_slot.find(id); derived != plan_.derived_slot.end()) {
+    if (derived_[id] != kNoEntry) {
       entry.reads_memory = true;
-      entry.slot = {Buffer::P, static_cast<std::uint32_t>(plan_.shell.parameter_count + derived->second)};
+      entry.slot = {Buffer::P, static_cast<std::uint32_t>(plan_.shell.parameter_count + derived_[id])};
       return true;
     }
     if (!ir::IsLeaf(node.op)) return false;
@@ -125,6 +130,7 @@ class Shaper {
 
   const ModelPlan& plan_;
   std::vector<std::uint32_t> stamp_, position_;
+  std::vector<std::uint32_t> derived_;  // by node: its derived parameter slot, or kNoEntry
   std::uint32_t generation_ = 0;
   std::vector<std::pair<ExprId, bool>> pending_;
 };
@@ -132,7 +138,7 @@ class Shaper {
 class Folder {
  public:
   Folder(const ModelPlan& plan, const std::vector<Step>& steps)
-      : steps_(steps), shaper_(plan), shapes_(steps.size()), shaped_(steps.size(), false), mark_(plan.graph.size(), 0) {}
+      : steps_(steps), shaper_(plan), mark_(plan.graph.size(), 0) {}
 
   std::vector<Step> Run() {
     std::vector<Step> folded;
@@ -145,29 +151,28 @@ class Folder {
         folded.push_back(steps_[first]);
         ++first;
       }
-      Forget(first);
     }
     return folded;
   }
 
  private:
+  // The shapes of the last few steps looked at. Every caller looks at most
+  // 2 * kMaximumPeriod consecutive steps at once, so those never evict each other.
   const Shape& ShapeAt(std::size_t step) {
-    if (!shaped_[step]) {
-      shapes_[step] = shaper_.Of(steps_[step]);
-      shaped_[step] = true;
+    CachedShape& cached = recent_[step % recent_.size()];
+    if (cached.step != step) {
+      shaper_.Of(steps_[step], cached.shape);
+      cached.step = step;
     }
-    return shapes_[step];
-  }
-
-  // Shapes before `step` are never looked at again.
-  void Forget(std::size_t step) {
-    for (; forgotten_ < step; ++forgotten_) shapes_[forgotten_] = Shape{};
+    return cached.shape;
   }
 
   std::optional<Step> LongestRun(std::size_t first) {
     std::size_t best_period = 0;
     std::uint32_t best_count = 0;
     for (std::size_t period = 1; period <= kMaximumPeriod; ++period) {
+      // A multiple of a period that repeats covers no more than that period does.
+      if (best_period != 0 && period % best_period == 0) continue;
       std::uint32_t count = RunLength(first, period);
       if (count >= kMinimumRepetitions && count * period > best_count * best_period) {
         best_count = count;
@@ -263,11 +268,14 @@ class Folder {
     return false;
   }
 
+  struct CachedShape {
+    std::size_t step = SIZE_MAX;
+    Shape shape;
+  };
+
   const std::vector<Step>& steps_;
   Shaper shaper_;
-  std::vector<Shape> shapes_;
-  std::vector<bool> shaped_;
-  std::size_t forgotten_ = 0;
+  std::array<CachedShape, 2 * kMaximumPeriod> recent_;
   std::vector<std::uint32_t> mark_;
   std::uint32_t tag_ = 0;
 };
