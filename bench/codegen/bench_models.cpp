@@ -92,16 +92,30 @@ std::string ChainSource(int states) {
                      states);
 }
 
-std::string FlatSource(int states) {
+namespace {
+
+// x{i}' = -a x{i} + b sin(x{i-1}) + c(i) x{i} x{i-1}, wrapping around at x0.
+std::string FlatSource(int states, double (*coefficient)(int)) {
   std::string text = "model Flat {\n  parameter a = 0.5, b = 0.25;\n";
   for (int i = 0; i < states; ++i) text += fmt::format("  state x{} = {};\n", i, 1.0 + i % 7);
   text += "  equations {\n";
   for (int i = 0; i < states; ++i) {
     int previous = (i + states - 1) % states;
-    text += fmt::format("    x{}.ddt = -a*x{} + b*sin(x{}) + 0.001*x{}*x{};\n", i, i, previous, i, previous);
+    text += fmt::format("    x{}.ddt = -a*x{} + b*sin(x{}) + {:.10g}*x{}*x{};\n", i, i, previous, coefficient(i), i,
+                        previous);
   }
   text += "  }\n}\n";
   return text;
+}
+
+}  // namespace
+
+std::string FlatSource(int states) {
+  return FlatSource(states, [](int) { return 0.001; });
+}
+
+std::string DistinctFlatSource(int states) {
+  return FlatSource(states, [](int i) { return 0.001 + 1e-8 * i; });
 }
 
 namespace {

@@ -15,7 +15,12 @@ std::string PolluSource();
 // x[i]' = k (x[i-1] - 2 x[i] + x[i+1]) - c x[i]^3, ends held at zero.
 std::string ChainSource(int states);
 // `states` scalar states with one scalar equation each, no arrays or loops.
+// All but the first equation are one computation, one state further on each
+// time, so code generation folds them into a loop.
 std::string FlatSource(int states);
+// The same, but each equation has its own coefficient, so that no two are
+// alike and every equation is compiled on its own.
+std::string DistinctFlatSource(int states);
 
 struct StageSeconds {
   double front_end = 0, analysis = 0, codegen = 0, first_call = 0;

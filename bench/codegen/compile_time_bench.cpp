@@ -1,5 +1,5 @@
 // Source to first call for flat generated models of 1,000 to 100,000 scalar
-// equations, with the time of each stage as a counter (seconds). Arguments:
+// equations, uniform (Flat) and all different (Distinct), with the time of each stage as a counter (seconds). Arguments:
 // equations, threads, optimisation level (-1: chosen by size, 0, 1, 2: O0, O1, O2),
 // Jacobians (1: compiled too, as for implicit algorithms; 0: left out).
 // cpu_s is the process CPU time of all threads; the plan/emit/native
@@ -12,8 +12,7 @@
 namespace cdpm::bench {
 namespace {
 
-void BM_CompileFlat(benchmark::State& state) {
-  const std::string source = FlatSource(static_cast<int>(state.range(0)));
+void Compile(benchmark::State& state, const std::string& source) {
   const auto threads = static_cast<unsigned>(state.range(1));
   const auto level = static_cast<int>(state.range(2));
   const bool jacobians = state.range(3) != 0;
@@ -38,7 +37,17 @@ void BM_CompileFlat(benchmark::State& state) {
   state.counters["level"] = static_cast<double>(seconds.compile.level);
 }
 
+// Uniform equations, folded into loops.
+void BM_CompileFlat(benchmark::State& state) { Compile(state, FlatSource(static_cast<int>(state.range(0)))); }
+// No two equations alike: every one is compiled on its own.
+void BM_CompileDistinct(benchmark::State& state) { Compile(state, DistinctFlatSource(static_cast<int>(state.range(0)))); }
+
 BENCHMARK(BM_CompileFlat)
+    ->ArgsProduct({{1000, 10000, 100000}, {1, 2}, {-1, 0, 1, 2}, {0, 1}})
+    ->Iterations(1)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CompileDistinct)
     ->ArgsProduct({{1000, 10000, 100000}, {1, 2}, {-1, 0, 1, 2}, {0, 1}})
     ->Iterations(1)
     ->UseManualTime()
