@@ -37,6 +37,27 @@ bool ClosesBlock(DiagnosticId id) {
   }
 }
 
+// Estimates, from above, of what a text holds, so that the module's largest
+// vectors are reserved once instead of being copied as they grow.
+struct SizeEstimate {
+  std::size_t expressions = 0;  // every node begins at an identifier, a number or an operator character
+  std::size_t equations = 0;    // every assignment ends at a semicolon (loops, being few, are not counted)
+};
+
+SizeEstimate EstimateSizes(std::string_view text) {
+  SizeEstimate estimate;
+  bool in_word = false;
+  for (char c : text) {
+    bool word = IsIdentifierChar(c);
+    if (word ? !in_word : std::string_view("+-*/^<>=!&|?[.").find(c) != std::string_view::npos) {
+      ++estimate.expressions;
+    }
+    if (c == ';') ++estimate.equations;
+    in_word = word;
+  }
+  return estimate;
+}
+
 }  // namespace
 
 std::string WordAt(const char* where, const char* end) {
@@ -48,6 +69,9 @@ std::string WordAt(const char* where, const char* end) {
 ModuleBuilder::ModuleBuilder(std::string_view text, FileId file, DiagnosticEngine& diagnostics)
     : text_(text), file_(file), diagnostics_(diagnostics) {
   module_.file = file;
+  SizeEstimate estimate = EstimateSizes(text);
+  module_.exprs.reserve(estimate.expressions);
+  module_.equations.reserve(estimate.equations);
 }
 
 ModuleBuilder::Checkpoint ModuleBuilder::Save() const {

@@ -76,6 +76,7 @@ class ModelResolver {
 
   void CollectSymbols() {
     scope().symbols.reserve(ast_model_.declarations.size());
+    scope().index.reserve(ast_model_.declarations.size());
     for (const ast::Declaration& declaration : ast_model_.declarations) {
       auto [it, inserted] = scope().index.try_emplace(declaration.name.text,
                                                       static_cast<std::uint32_t>(scope().symbols.size()));
@@ -152,6 +153,7 @@ class ModelResolver {
   // the element slots.
   void AllocateVariables() {
     SizeArrays();
+    ReserveElements();
     for (Symbol& symbol : scope().symbols)
       if (symbol.kind != DeclKind::Const) AllocateElements(symbol);
   }
@@ -190,6 +192,20 @@ class ModelResolver {
       symbol.size = 0;
       symbol.size_failed = true;
     }
+  }
+
+  // Once arrays are sized the element counts are known: each vector of
+  // variables is allocated once, and so are the equations, one per unknown.
+  void ReserveElements() {
+    std::array<std::size_t, 7> elements{};  // by DeclKind
+    for (const Symbol& symbol : scope().symbols) elements[static_cast<std::size_t>(symbol.kind)] += symbol.size;
+    auto of = [&](DeclKind kind) { return elements[static_cast<std::size_t>(kind)]; };
+    model().parameters.reserve(of(DeclKind::Parameter));
+    model().inputs.reserve(of(DeclKind::Input));
+    model().states.reserve(of(DeclKind::State));
+    model().algebraics.reserve(of(DeclKind::Algebraic));
+    model().defined.reserve(of(DeclKind::Output) + of(DeclKind::Var));
+    model().equations.reserve(of(DeclKind::State) + of(DeclKind::Algebraic) + of(DeclKind::Output) + of(DeclKind::Var));
   }
 
   void AllocateElements(Symbol& symbol) {
