@@ -1,8 +1,6 @@
 #include "runtime/integrators/cvode_algorithm.h"
 
 #include <cvode/cvode.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
@@ -18,13 +16,39 @@ namespace {
 
 CallbackRecord& RecordOf(void* record) { return *static_cast<CallbackRecord*>(record); }
 
-bool IsRhsFailure(int flag) {
-  return flag == CV_RHSFUNC_FAIL || flag == CV_FIRST_RHSFUNC_ERR || flag == CV_REPTD_RHSFUNC_ERR ||
-         flag == CV_UNREC_RHSFUNC_ERR;
-}
+constexpr PropertySetters kCvodeSetters{"CVode", CVodeSStolerances, CVodeSetMaxNumSteps, CVodeSetMaxOrd,
+                                        CVodeSetMaxStep, CVodeSetMinStep};
 
-std::string ModelRemedy(int model_status) {
-  return ModelStatusRemedy(model_status, "set MaxTimeStep, or check the model where it divides, takes sqrt or log");
+constexpr MethodRemedies kAdamsRemedies{
+    "increase MaxNumSteps, or try CvodeBDF or Rosenbrock4 for stiff problems",
+    "lower MinTimeStep, set MaxTimeStep or loosen the tolerances; try CvodeBDF or Rosenbrock4 for stiff problems",
+    "if the model has an algebraic loop use IDA; otherwise lower MinTimeStep or set MaxTimeStep"};
+constexpr MethodRemedies kBdfRemedies{
+    "increase MaxNumSteps", "lower MinTimeStep, set MaxTimeStep or loosen the tolerances",
+    "if the model has an algebraic loop use IDA; otherwise lower MinTimeStep or set MaxTimeStep"};
+
+SolveFailure SolveFailureOf(int flag) {
+  switch (flag) {
+    case CV_TOO_MUCH_WORK:
+      return SolveFailure::kTooMuchWork;
+    case CV_TOO_MUCH_ACC:
+      return SolveFailure::kTooMuchAccuracy;
+    case CV_ERR_FAILURE:
+      return SolveFailure::kErrorTest;
+    case CV_CONV_FAILURE:
+      return SolveFailure::kConvergence;
+    case CV_LSETUP_FAIL:
+      return SolveFailure::kLinearSetup;
+    case CV_LSOLVE_FAIL:
+      return SolveFailure::kLinearSolve;
+    case CV_RHSFUNC_FAIL:
+    case CV_FIRST_RHSFUNC_ERR:
+    case CV_REPTD_RHSFUNC_ERR:
+    case CV_UNREC_RHSFUNC_ERR:
+      return SolveFailure::kModelCallback;
+    default:
+      return SolveFailure::kOther;
+  }
 }
 
 }  // namespace
@@ -58,27 +82,15 @@ int CvodeAlgorithm::SparseJacobian(realtype t, N_Vector y, N_Vector, SUNMatrix j
 
 void CvodeAlgorithm::AttachLinearSolver(SetupCheck& check) {
   const CompiledModel& model = record_.component->model();
-  const auto n = static_cast<sunindextype>(model.unknown_count);
-  if (UsesSparseLinearSolver(model)) {
-    const auto nonzeros = static_cast<sunindextype>(model.jacobian_pattern.nonzeros());
-    matrix_.reset(SUNSparseMatrix(n, n, nonzeros, CSC_MAT, context_.get()));
-    check.NotNull(matrix_.get(), "SUNSparseMatrix");
-    if (!check.ok()) return;
-    linear_solver_.reset(SUNLinSol_KLU(y_.get(), matrix_.get(), context_.get()));
-    check.NotNull(linear_solver_.get(), "SUNLinSol_KLU");
-    if (!check.ok()) return;
-    check(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
+  linear_system_ = CreateLinearSystem(model, y_.get(), context_.get(), check);
+  if (!check.ok()) return;
+  check(CVodeSetLinearSolver(memory_.get(), linear_system_.solver.get(), linear_system_.matrix.get()),
+        "CVodeSetLinearSolver");
+  if (linear_system_.sparse) {
     check(CVodeSetJacFn(memory_.get(), SparseJacobian), "CVodeSetJacFn");
-    return;
+  } else if (model.ode_jacobian != nullptr) {
+    check(CVodeSetJacFn(memory_.get(), DenseJacobian), "CVodeSetJacFn");
   }
-  matrix_.reset(SUNDenseMatrix(n, n, context_.get()));
-  check.NotNull(matrix_.get(), "SUNDenseMatrix");
-  if (!check.ok()) return;
-  linear_solver_.reset(SUNLinSol_Dense(y_.get(), matrix_.get(), context_.get()));
-  check.NotNull(linear_solver_.get(), "SUNLinSol_Dense");
-  if (!check.ok()) return;
-  check(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "CVodeSetLinearSolver");
-  if (model.ode_jacobian != nullptr) check(CVodeSetJacFn(memory_.get(), DenseJacobian), "CVodeSetJacFn");
 }
 
 Status CvodeAlgorithm::Initialize(ModelInstance& component, double t0, const Properties& properties,
@@ -87,28 +99,18 @@ Status CvodeAlgorithm::Initialize(ModelInstance& component, double t0, const Pro
     return Failure(Info(), t0, "the model is a DAE, which needs a DAE algorithm", "use IDA");
   }
   const double max_step = EffectiveMaxStep(properties, limits);
-  if (properties.min_time_step > max_step) {
-    return Failure(Info(), t0, "MinTimeStep is larger than MaxTimeStep", "lower MinTimeStep");
-  }
-  memory_.reset();
-  linear_solver_.reset();
-  matrix_.reset();
-  y_.reset();
-  context_.reset();
+  if (Status bounds = CheckStepBounds(Info(), t0, properties, max_step); !bounds.ok()) return bounds;
+  ReleaseSolver();
   record_ = CallbackRecord{};
   record_.component = &component;
   t_ = t0;
   max_num_steps_ = properties.max_num_steps;
 
   SetupCheck check(Info(), t0, CVodeGetReturnFlagName);
-  SUNContext context = nullptr;
-  check(SUNContext_Create(nullptr, &context), "SUNContext_Create");
+  context_ = CreateContext(check);
   if (!check.ok()) return check.status();
-  context_.reset(context);
-  y_.reset(N_VNew_Serial(static_cast<sunindextype>(component.size()), context_.get()));
-  check.NotNull(y_.get(), "N_VNew_Serial");
+  y_ = CreateVector(component.y, context_.get(), check);
   if (!check.ok()) return check.status();
-  std::copy(component.y.begin(), component.y.end(), N_VGetArrayPointer(y_.get()));
   memory_.reset(CVodeCreate(method_, context_.get()));
   check.NotNull(memory_.get(), "CVodeCreate");
   if (!check.ok()) return check.status();
@@ -117,12 +119,8 @@ Status CvodeAlgorithm::Initialize(ModelInstance& component, double t0, const Pro
   check(CVodeSetErrHandlerFn(cvode, StoreErrorMessage, &record_), "CVodeSetErrHandlerFn");
   check(CVodeInit(cvode, Rhs, t0, y_.get()), "CVodeInit");
   check(CVodeSetUserData(cvode, &record_), "CVodeSetUserData");
-  check(CVodeSStolerances(cvode, properties.relative_tolerance, properties.absolute_tolerance), "CVodeSStolerances");
+  ApplyProperties(kCvodeSetters, cvode, properties, method_max_order_, max_step, check);
   if (check.ok()) AttachLinearSolver(check);
-  check(CVodeSetMaxNumSteps(cvode, properties.max_num_steps), "CVodeSetMaxNumSteps");
-  check(CVodeSetMaxOrd(cvode, EffectiveMaxOrder(properties, method_max_order_)), "CVodeSetMaxOrd");
-  check(CVodeSetMaxStep(cvode, max_step), "CVodeSetMaxStep");
-  if (properties.min_time_step > 0) check(CVodeSetMinStep(cvode, properties.min_time_step), "CVodeSetMinStep");
   if (method_ == CV_BDF) {
     check(CVodeSetStabLimDet(cvode, properties.stability_limit_detection ? SUNTRUE : SUNFALSE), "CVodeSetStabLimDet");
   }
@@ -155,41 +153,17 @@ Status CvodeAlgorithm::Advance(double t_end, bool may_stop_early, AdvanceReport&
   return check.status();
 }
 
+void CvodeAlgorithm::ReleaseSolver() {
+  memory_.reset();
+  linear_system_.solver.reset();
+  linear_system_.matrix.reset();
+  y_.reset();
+  context_.reset();
+}
+
 Status CvodeAlgorithm::SolverFailure(int flag, double t) const {
-  const bool model_failed = record_.model_status != kModelOk;
-  const bool adams = method_ == CV_ADAMS;
-  switch (flag) {
-    case CV_TOO_MUCH_WORK:
-      return Failure(Info(), t, "too much work (MaxNumSteps = " + std::to_string(max_num_steps_) + " reached)",
-                     adams ? "increase MaxNumSteps, or try CvodeBDF or Rosenbrock4 for stiff problems"
-                           : "increase MaxNumSteps");
-    case CV_TOO_MUCH_ACC:
-      return Failure(Info(), t, "too much accuracy requested", "loosen RelativeTolerance or AbsoluteTolerance");
-    case CV_ERR_FAILURE:
-      if (model_failed) return Failure(Info(), t, record_.model_reason, ModelRemedy(record_.model_status));
-      return Failure(Info(), t, "error test failures",
-                     adams ? "lower MinTimeStep, set MaxTimeStep or loosen the tolerances; try CvodeBDF or Rosenbrock4 "
-                             "for stiff problems"
-                           : "lower MinTimeStep, set MaxTimeStep or loosen the tolerances");
-    case CV_CONV_FAILURE:
-      if (model_failed) return Failure(Info(), t, record_.model_reason, ModelRemedy(record_.model_status));
-      return Failure(Info(), t, "convergence test failures",
-                     "if the model has an algebraic loop use IDA; otherwise lower MinTimeStep or set MaxTimeStep");
-    case CV_LSETUP_FAIL:
-      if (model_failed) return Failure(Info(), t, "the Jacobian failed: " + record_.model_reason, "");
-      // A singular matrix is recoverable for CVODE (a retry with a smaller step), so this is another failure.
-      return Failure(Info(), t, "the linear solver setup failed unrecoverably", "");
-    case CV_LSOLVE_FAIL:
-      return Failure(Info(), t, "the linear solve failed", "set MaxTimeStep");
-    default:
-      break;
-  }
-  if (IsRhsFailure(flag) && model_failed) {
-    return Failure(Info(), t, record_.model_reason, ModelRemedy(record_.model_status));
-  }
-  std::string reason = FlagName(CVodeGetReturnFlagName, flag);
-  if (!record_.solver_message.empty()) reason += ": " + record_.solver_message;
-  return Failure(Info(), t, reason, "");
+  return SolveFailureStatus(Info(), t, SolveFailureOf(flag), FlagName(CVodeGetReturnFlagName, flag), record_,
+                            max_num_steps_, method_ == CV_ADAMS ? kAdamsRemedies : kBdfRemedies);
 }
 
 }  // namespace cdpm::runtime

@@ -38,6 +38,8 @@ class CvodeAlgorithm final : public IntegrationBase {
                             N_Vector);
 
   void AttachLinearSolver(sundials_support::SetupCheck& check);
+  // Frees the SUNDIALS objects of an earlier Initialize, CVODE's memory first.
+  void ReleaseSolver();
   Status SolverFailure(int flag, double t) const;
 
   int method_;
@@ -49,8 +51,7 @@ class CvodeAlgorithm final : public IntegrationBase {
   // Declared so that CVODE's memory is freed first and the context last.
   sundials_support::Context context_;
   sundials_support::Vector y_;
-  sundials_support::Matrix matrix_;
-  sundials_support::LinearSolver linear_solver_;
+  sundials_support::LinearSystem linear_system_;
   std::unique_ptr<void, MemoryDeleter> memory_;
 };
 

@@ -8,8 +8,6 @@
 // KLU for large sparse models.
 
 #include <ida/ida.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
@@ -33,8 +31,42 @@ const char* kSingularRemedy =
     "every algebraic unknown needs an equation whose derivative in it is nonzero at the solution: rewrite the "
     "equation (z^2 = 0 as z = 0), or start the unknown away from where that derivative vanishes";
 
-std::string ModelRemedy(int model_status) {
-  return ModelStatusRemedy(model_status, "set MaxTimeStep, or check the model where it divides, takes sqrt or log");
+constexpr PropertySetters kIdaSetters{"IDA", IDASStolerances, IDASetMaxNumSteps, IDASetMaxOrd, IDASetMaxStep,
+                                      IDASetMinStep};
+
+constexpr MethodRemedies kIdaRemedies{
+    "increase MaxNumSteps", "lower MinTimeStep, set MaxTimeStep or loosen the tolerances",
+    "check that the algebraic equations have a solution near the current state; set MaxTimeStep"};
+
+SolveFailure SolveFailureOf(int flag) {
+  switch (flag) {
+    case IDA_TOO_MUCH_WORK:
+      return SolveFailure::kTooMuchWork;
+    case IDA_TOO_MUCH_ACC:
+      return SolveFailure::kTooMuchAccuracy;
+    case IDA_ERR_FAIL:
+      return SolveFailure::kErrorTest;
+    case IDA_CONV_FAIL:
+      return SolveFailure::kConvergence;
+    case IDA_LSETUP_FAIL:
+      return SolveFailure::kLinearSetup;
+    case IDA_LSOLVE_FAIL:
+      return SolveFailure::kLinearSolve;
+    case IDA_RES_FAIL:
+    case IDA_REP_RES_ERR:
+    case IDA_FIRST_RES_FAIL:
+      return SolveFailure::kModelCallback;
+    default:
+      return SolveFailure::kOther;
+  }
+}
+
+// IDASetId's vector: 1 for a differential unknown, 0 for an algebraic one; 1 where the model gives none.
+std::vector<double> DifferentialIds(const ModelInstance& component) {
+  const std::vector<double>& ids = component.model().differential_ids;
+  std::vector<double> id(component.size(), 1.0);
+  std::copy_n(ids.begin(), std::min(ids.size(), id.size()), id.begin());
+  return id;
 }
 
 class Ida final : public IntegrationBase {
@@ -56,6 +88,8 @@ class Ida final : public IntegrationBase {
                             N_Vector, N_Vector, N_Vector);
 
   void AttachLinearSolver(SetupCheck& check);
+  // Frees the SUNDIALS objects of an earlier Initialize, IDA's memory first.
+  void ReleaseSolver();
   Status ConsistentStart(double t0, double first_output);
   void CopyOut();
   Status SolverFailure(int flag, double t) const;
@@ -68,8 +102,7 @@ class Ida final : public IntegrationBase {
   // Declared so that IDA's memory is freed first and the context last.
   Context context_;
   Vector y_, yp_, id_;
-  Matrix matrix_;
-  LinearSolver linear_solver_;
+  LinearSystem linear_system_;
   std::unique_ptr<void, MemoryDeleter> memory_;
 };
 
@@ -99,26 +132,25 @@ int Ida::SparseJacobian(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vect
 
 void Ida::AttachLinearSolver(SetupCheck& check) {
   const CompiledModel& model = record_.component->model();
-  const auto n = static_cast<sunindextype>(model.unknown_count);
-  const bool sparse = UsesSparseLinearSolver(model);
-  if (sparse) {
-    matrix_.reset(SUNSparseMatrix(n, n, static_cast<sunindextype>(model.jacobian_pattern.nonzeros()), CSC_MAT,
-                                  context_.get()));
-  } else {
-    matrix_.reset(SUNDenseMatrix(n, n, context_.get()));
-  }
-  check.NotNull(matrix_.get(), sparse ? "SUNSparseMatrix" : "SUNDenseMatrix");
+  linear_system_ = CreateLinearSystem(model, y_.get(), context_.get(), check);
   if (!check.ok()) return;
-  linear_solver_.reset(sparse ? SUNLinSol_KLU(y_.get(), matrix_.get(), context_.get())
-                              : SUNLinSol_Dense(y_.get(), matrix_.get(), context_.get()));
-  check.NotNull(linear_solver_.get(), sparse ? "SUNLinSol_KLU" : "SUNLinSol_Dense");
-  if (!check.ok()) return;
-  check(IDASetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()), "IDASetLinearSolver");
-  if (sparse) {
+  check(IDASetLinearSolver(memory_.get(), linear_system_.solver.get(), linear_system_.matrix.get()),
+        "IDASetLinearSolver");
+  if (linear_system_.sparse) {
     check(IDASetJacFn(memory_.get(), SparseJacobian), "IDASetJacFn");
   } else if (model.dae_jacobian != nullptr) {
     check(IDASetJacFn(memory_.get(), DenseJacobian), "IDASetJacFn");
   }
+}
+
+void Ida::ReleaseSolver() {
+  memory_.reset();
+  linear_system_.solver.reset();
+  linear_system_.matrix.reset();
+  id_.reset();
+  yp_.reset();
+  y_.reset();
+  context_.reset();
 }
 
 Status Ida::Initialize(ModelInstance& component, double t0, const Properties& properties, const StepLimits& limits) {
@@ -127,40 +159,20 @@ Status Ida::Initialize(ModelInstance& component, double t0, const Properties& pr
     return Failure(Info(), t0, "the model is an ODE without a residual form", "use an ODE algorithm");
   }
   const double max_step = EffectiveMaxStep(properties, limits);
-  if (properties.min_time_step > max_step) {
-    return Failure(Info(), t0, "MinTimeStep is larger than MaxTimeStep", "lower MinTimeStep");
-  }
-  memory_.reset();
-  linear_solver_.reset();
-  matrix_.reset();
-  id_.reset();
-  yp_.reset();
-  y_.reset();
-  context_.reset();
+  if (Status bounds = CheckStepBounds(Info(), t0, properties, max_step); !bounds.ok()) return bounds;
+  ReleaseSolver();
   record_ = CallbackRecord{};
   record_.component = &component;
   t_ = t0;
   max_num_steps_ = properties.max_num_steps;
 
   SetupCheck check(Info(), t0, IDAGetReturnFlagName);
-  SUNContext context = nullptr;
-  check(SUNContext_Create(nullptr, &context), "SUNContext_Create");
+  context_ = CreateContext(check);
   if (!check.ok()) return check.status();
-  context_.reset(context);
-  const auto n = static_cast<sunindextype>(component.size());
-  y_.reset(N_VNew_Serial(n, context_.get()));
-  yp_.reset(N_VNew_Serial(n, context_.get()));
-  id_.reset(N_VNew_Serial(n, context_.get()));
-  check.NotNull(y_.get(), "N_VNew_Serial");
-  check.NotNull(yp_.get(), "N_VNew_Serial");
-  check.NotNull(id_.get(), "N_VNew_Serial");
+  y_ = CreateVector(component.y, context_.get(), check);
+  yp_ = CreateVector(component.yp, context_.get(), check);
+  id_ = CreateVector(DifferentialIds(component), context_.get(), check);
   if (!check.ok()) return check.status();
-  std::copy(component.y.begin(), component.y.end(), N_VGetArrayPointer(y_.get()));
-  std::copy(component.yp.begin(), component.yp.end(), N_VGetArrayPointer(yp_.get()));
-  double* id = N_VGetArrayPointer(id_.get());
-  for (std::size_t i = 0; i < component.size(); ++i) {
-    id[i] = i < model.differential_ids.size() ? model.differential_ids[i] : 1.0;
-  }
   memory_.reset(IDACreate(context_.get()));
   check.NotNull(memory_.get(), "IDACreate");
   if (!check.ok()) return check.status();
@@ -169,13 +181,9 @@ Status Ida::Initialize(ModelInstance& component, double t0, const Properties& pr
   check(IDASetErrHandlerFn(ida, StoreErrorMessage, &record_), "IDASetErrHandlerFn");
   check(IDAInit(ida, Residual, t0, y_.get(), yp_.get()), "IDAInit");
   check(IDASetUserData(ida, &record_), "IDASetUserData");
-  check(IDASStolerances(ida, properties.relative_tolerance, properties.absolute_tolerance), "IDASStolerances");
   check(IDASetId(ida, id_.get()), "IDASetId");
+  ApplyProperties(kIdaSetters, ida, properties, kIdaMaxOrder, max_step, check);
   if (check.ok()) AttachLinearSolver(check);
-  check(IDASetMaxNumSteps(ida, properties.max_num_steps), "IDASetMaxNumSteps");
-  check(IDASetMaxOrd(ida, EffectiveMaxOrder(properties, kIdaMaxOrder)), "IDASetMaxOrd");
-  check(IDASetMaxStep(ida, max_step), "IDASetMaxStep");
-  if (properties.min_time_step > 0) check(IDASetMinStep(ida, properties.min_time_step), "IDASetMinStep");
   if (!check.ok()) return check.status();
   return ConsistentStart(t0, t0 + limits.time_step);
 }
@@ -236,43 +244,15 @@ Status Ida::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
 std::string Ida::SingularReason() const {
   long last_linear_flag = 0;
   if (IDAGetLastLinFlag(memory_.get(), &last_linear_flag) != IDA_SUCCESS) return "";
-  return SingularMatrixReason(last_linear_flag, linear_solver_.get(), *record_.component);
+  return SingularMatrixReason(last_linear_flag, linear_system_.solver.get(), *record_.component);
 }
 
 Status Ida::SolverFailure(int flag, double t) const {
-  const bool model_failed = record_.model_status != kModelOk;
-  if (!model_failed && (flag == IDA_CONV_FAIL || flag == IDA_LSETUP_FAIL)) {
+  if (record_.model_status == kModelOk && (flag == IDA_CONV_FAIL || flag == IDA_LSETUP_FAIL)) {
     if (std::string singular = SingularReason(); !singular.empty()) return Failure(Info(), t, singular, kSingularRemedy);
   }
-  switch (flag) {
-    case IDA_TOO_MUCH_WORK:
-      return Failure(Info(), t, "too much work (MaxNumSteps = " + std::to_string(max_num_steps_) + " reached)",
-                     "increase MaxNumSteps");
-    case IDA_TOO_MUCH_ACC:
-      return Failure(Info(), t, "too much accuracy requested", "loosen RelativeTolerance or AbsoluteTolerance");
-    case IDA_ERR_FAIL:
-      if (model_failed) return Failure(Info(), t, record_.model_reason, ModelRemedy(record_.model_status));
-      return Failure(Info(), t, "error test failures", "lower MinTimeStep, set MaxTimeStep or loosen the tolerances");
-    case IDA_CONV_FAIL:
-      if (model_failed) return Failure(Info(), t, record_.model_reason, ModelRemedy(record_.model_status));
-      return Failure(Info(), t, "convergence test failures",
-                     "check that the algebraic equations have a solution near the current state; set MaxTimeStep");
-    case IDA_LSETUP_FAIL:
-      if (model_failed) return Failure(Info(), t, "the Jacobian failed: " + record_.model_reason, "");
-      return Failure(Info(), t, "the linear solver setup failed unrecoverably", "");
-    case IDA_LSOLVE_FAIL:
-      return Failure(Info(), t, "the linear solve failed", "set MaxTimeStep");
-    case IDA_RES_FAIL:
-    case IDA_REP_RES_ERR:
-    case IDA_FIRST_RES_FAIL:
-      if (model_failed) return Failure(Info(), t, record_.model_reason, ModelRemedy(record_.model_status));
-      break;
-    default:
-      break;
-  }
-  std::string reason = FlagName(IDAGetReturnFlagName, flag);
-  if (!record_.solver_message.empty()) reason += ": " + record_.solver_message;
-  return Failure(Info(), t, reason, "");
+  return SolveFailureStatus(Info(), t, SolveFailureOf(flag), FlagName(IDAGetReturnFlagName, flag), record_,
+                            max_num_steps_, kIdaRemedies);
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 #include "runtime/integrators/sundials_support.h"
 
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
@@ -71,6 +74,97 @@ void SetupCheck::NotNull(const void* result, const char* call) {
   if (result == nullptr && status_.ok()) {
     status_ = Failure(*info_, t0_, std::string(call) + " failed (out of memory)", "");
   }
+}
+
+Context CreateContext(SetupCheck& check) {
+  SUNContext context = nullptr;
+  check(SUNContext_Create(nullptr, &context), "SUNContext_Create");
+  return Context(check.ok() ? context : nullptr);
+}
+
+Vector CreateVector(const std::vector<double>& values, SUNContext context, SetupCheck& check) {
+  Vector vector(N_VNew_Serial(static_cast<sunindextype>(values.size()), context));
+  check.NotNull(vector.get(), "N_VNew_Serial");
+  if (vector) std::copy(values.begin(), values.end(), N_VGetArrayPointer(vector.get()));
+  return vector;
+}
+
+LinearSystem CreateLinearSystem(const CompiledModel& model, N_Vector y, SUNContext context, SetupCheck& check) {
+  LinearSystem system;
+  system.sparse = UsesSparseLinearSolver(model);
+  const auto n = static_cast<sunindextype>(model.unknown_count);
+  if (system.sparse) {
+    const auto nonzeros = static_cast<sunindextype>(model.jacobian_pattern.nonzeros());
+    system.matrix.reset(SUNSparseMatrix(n, n, nonzeros, CSC_MAT, context));
+  } else {
+    system.matrix.reset(SUNDenseMatrix(n, n, context));
+  }
+  check.NotNull(system.matrix.get(), system.sparse ? "SUNSparseMatrix" : "SUNDenseMatrix");
+  if (!check.ok()) return system;
+  system.solver.reset(system.sparse ? SUNLinSol_KLU(y, system.matrix.get(), context)
+                                    : SUNLinSol_Dense(y, system.matrix.get(), context));
+  check.NotNull(system.solver.get(), system.sparse ? "SUNLinSol_KLU" : "SUNLinSol_Dense");
+  return system;
+}
+
+Status CheckStepBounds(const AlgorithmInfo& info, double t0, const Properties& properties, double max_step) {
+  if (properties.min_time_step > max_step) {
+    return Failure(info, t0, "MinTimeStep is larger than MaxTimeStep", "lower MinTimeStep");
+  }
+  return Status::Ok();
+}
+
+void ApplyProperties(const PropertySetters& set, void* memory, const Properties& properties, int method_max_order,
+                     double max_step, SetupCheck& check) {
+  const std::string prefix = set.prefix;
+  check(set.tolerances(memory, properties.relative_tolerance, properties.absolute_tolerance),
+        (prefix + "SStolerances").c_str());
+  check(set.max_num_steps(memory, properties.max_num_steps), (prefix + "SetMaxNumSteps").c_str());
+  check(set.max_order(memory, EffectiveMaxOrder(properties, method_max_order)), (prefix + "SetMaxOrd").c_str());
+  check(set.max_step(memory, max_step), (prefix + "SetMaxStep").c_str());
+  if (properties.min_time_step > 0) {
+    check(set.min_step(memory, properties.min_time_step), (prefix + "SetMinStep").c_str());
+  }
+}
+
+namespace {
+
+std::string ModelRemedy(int model_status) {
+  return ModelStatusRemedy(model_status, "set MaxTimeStep, or check the model where it divides, takes sqrt or log");
+}
+
+}  // namespace
+
+Status SolveFailureStatus(const AlgorithmInfo& info, double t, SolveFailure kind, const std::string& flag_name,
+                          const CallbackRecord& record, long max_num_steps, const MethodRemedies& remedies) {
+  const bool model_failed = record.model_status != kModelOk;
+  if (model_failed && (kind == SolveFailure::kErrorTest || kind == SolveFailure::kConvergence ||
+                       kind == SolveFailure::kModelCallback)) {
+    return Failure(info, t, record.model_reason, ModelRemedy(record.model_status));
+  }
+  switch (kind) {
+    case SolveFailure::kTooMuchWork:
+      return Failure(info, t, "too much work (MaxNumSteps = " + std::to_string(max_num_steps) + " reached)",
+                     remedies.too_much_work);
+    case SolveFailure::kTooMuchAccuracy:
+      return Failure(info, t, "too much accuracy requested", "loosen RelativeTolerance or AbsoluteTolerance");
+    case SolveFailure::kErrorTest:
+      return Failure(info, t, "error test failures", remedies.error_test);
+    case SolveFailure::kConvergence:
+      return Failure(info, t, "convergence test failures", remedies.convergence);
+    case SolveFailure::kLinearSetup:
+      if (model_failed) return Failure(info, t, "the Jacobian failed: " + record.model_reason, "");
+      // Not a singular matrix: CVODE retries that with a smaller step, and IDA's caller names it first.
+      return Failure(info, t, "the linear solver setup failed unrecoverably", "");
+    case SolveFailure::kLinearSolve:
+      return Failure(info, t, "the linear solve failed", "set MaxTimeStep");
+    case SolveFailure::kModelCallback:
+    case SolveFailure::kOther:
+      break;
+  }
+  std::string reason = flag_name;
+  if (!record.solver_message.empty()) reason += ": " + record.solver_message;
+  return Failure(info, t, reason, "");
 }
 
 }  // namespace cdpm::runtime::sundials_support

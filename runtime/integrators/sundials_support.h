@@ -1,16 +1,19 @@
 #pragma once
 
-// What CVODE and IDA share: owning handles for SUNDIALS objects, the choice
-// of linear solver, the callbacks' record of model failures, and return codes
-// turned into reasons.
+// What CVODE and IDA share: owning handles for SUNDIALS objects, their
+// creation with every return code checked, the choice of linear solver, the
+// properties both have, the callbacks' record of model failures, and return
+// codes turned into reasons.
 
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_matrix.h>
+#include <sundials/sundials_types.h>
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "runtime/integrators/integration_base.h"
 
@@ -89,5 +92,62 @@ class SetupCheck {
   char* (*name_of_)(long int);
   Status status_ = Status::Ok();
 };
+
+// Creating the objects both solvers own: a failing call leaves a null handle
+// and is noted in `check`.
+Context CreateContext(SetupCheck& check);
+// A serial vector holding `values`.
+Vector CreateVector(const std::vector<double>& values, SUNContext context, SetupCheck& check);
+
+// The matrix and the linear solver UsesSparseLinearSolver chooses: dense, or
+// KLU on a CSC matrix with room for the pattern. The solver is freed first.
+struct LinearSystem {
+  Matrix matrix;
+  LinearSolver solver;
+  bool sparse = false;
+};
+LinearSystem CreateLinearSystem(const CompiledModel& model, N_Vector y, SUNContext context, SetupCheck& check);
+
+// A MinTimeStep above the `max_step` in use is refused before any SUNDIALS call.
+Status CheckStepBounds(const AlgorithmInfo& info, double t0, const Properties& properties, double max_step);
+
+// CVODE's or IDA's function for each property both solvers have; `prefix`
+// ("CVode", "IDA") completes their names in failure messages.
+struct PropertySetters {
+  const char* prefix;
+  int (*tolerances)(void*, realtype, realtype);
+  int (*max_num_steps)(void*, long);
+  int (*max_order)(void*, int);
+  int (*max_step)(void*, realtype);
+  int (*min_step)(void*, realtype);
+};
+// Sets the tolerances, MaxNumSteps, MaxOrder, `max_step` and MinTimeStep (when set).
+void ApplyProperties(const PropertySetters& set, void* memory, const Properties& properties, int method_max_order,
+                     double max_step, SetupCheck& check);
+
+// Why a CVode or IDASolve call failed, in the terms both solvers share.
+enum class SolveFailure {
+  kTooMuchWork,
+  kTooMuchAccuracy,
+  kErrorTest,
+  kConvergence,
+  kLinearSetup,
+  kLinearSolve,
+  kModelCallback,  // the right-hand side or residual function failed
+  kOther,
+};
+
+// The remedies that depend on the method.
+struct MethodRemedies {
+  const char* too_much_work;
+  const char* error_test;
+  const char* convergence;
+};
+
+// A failed solve as a failure: the reason and remedy for `kind` (the model's
+// own reason when its callbacks failed and caused it), or else `flag_name`
+// with the solver's last message.
+Status SolveFailureStatus(const AlgorithmInfo& info, double t, SolveFailure kind, const std::string& flag_name,
+                          const CallbackRecord& record, long max_num_steps, const MethodRemedies& remedies);
 
 }  // namespace cdpm::runtime::sundials_support
