@@ -52,7 +52,7 @@ void EmitInParallel(const ModelPlan& plan, const ChunkedPlan& chunks, std::vecto
 std::size_t CodeSize(const ModelPlan& plan, const ChunkedPlan& chunks) {
   std::size_t nodes = 0;
   for (const auto* group : {&chunks.evaluate, &chunks.jacobian})
-    for (const std::vector<Step>& chunk : *group) nodes += CountNodes(plan.graph, chunk);
+    for (std::span<const Step> chunk : *group) nodes += CountNodes(plan.graph, chunk);
   return nodes;
 }
 

@@ -56,7 +56,7 @@ std::string GroupName(ChunkGroup group) {
   return "";
 }
 
-const std::vector<std::vector<Step>>& Group(const ChunkedPlan& chunks, ChunkGroup group) {
+const std::vector<std::span<const Step>>& Group(const ChunkedPlan& chunks, ChunkGroup group) {
   switch (group) {
     case ChunkGroup::Initialize: return chunks.initialize;
     case ChunkGroup::Evaluate: return chunks.evaluate;
@@ -89,7 +89,7 @@ class ModuleEmitter {
   void DefineChunk(ChunkRef ref);
   void EmitStep(const Step& step);
   bool IsPresetConstant(const Step& step) const;
-  void EmitPresetConstants(const std::vector<Step>& steps, std::size_t first, std::size_t count);
+  void EmitPresetConstants(std::span<const Step> steps, std::size_t first, std::size_t count);
   void EmitAssignment(const Assignment& assignment);
   llvm::Value* WithCjTerm(const Assignment& assignment, llvm::Value* value, llvm::Value* cj_term);
   void EmitLoop(const LoopSolve& loop);
@@ -547,7 +547,7 @@ bool ModuleEmitter::IsPresetConstant(const Step& step) const {
          plan_.graph.node(step.assign.value).op == Op::Constant;
 }
 
-void ModuleEmitter::EmitPresetConstants(const std::vector<Step>& steps, std::size_t first, std::size_t count) {
+void ModuleEmitter::EmitPresetConstants(std::span<const Step> steps, std::size_t first, std::size_t count) {
   // target[index[k]] = preset[flag[k]] ? target[index[k]] : value[k], as one loop over constant tables.
   std::vector<std::uint64_t> indices, flags;
   std::vector<double> values;
@@ -584,7 +584,7 @@ void ModuleEmitter::DefineChunk(ChunkRef ref) {
   return_blocks_.clear();
   hoisting_ = ref.group != ChunkGroup::Initialize;
   b_.SetInsertPoint(llvm::BasicBlock::Create(context_, "entry", function_));
-  const std::vector<Step>& steps = Group(chunks_, ref.group).at(ref.index);
+  std::span<const Step> steps = Group(chunks_, ref.group).at(ref.index);
   for (std::size_t k = 0; k < steps.size();) {
     std::size_t run = 0;
     while (k + run < steps.size() && IsPresetConstant(steps[k + run]) &&
@@ -784,11 +784,14 @@ std::unique_ptr<llvm::Module> ModuleEmitter::Run() {
 }  // namespace
 
 ChunkedPlan ChunkPlan(const ModelPlan& plan, std::size_t budget, bool reroll) {
-  auto folded = [&](const std::vector<Step>& steps) { return reroll ? RerollUniformRuns(plan, steps) : steps; };
   ChunkedPlan chunks;
+  if (reroll) {
+    chunks.folded_evaluate = RerollUniformRuns(plan, plan.evaluate);
+    chunks.folded_jacobian = RerollUniformRuns(plan, plan.jacobian);
+  }
   chunks.initialize = SplitIntoChunks(plan.graph, plan.initialize, budget);
-  chunks.evaluate = SplitIntoChunks(plan.graph, folded(plan.evaluate), budget);
-  chunks.jacobian = SplitIntoChunks(plan.graph, folded(plan.jacobian), budget);
+  chunks.evaluate = SplitIntoChunks(plan.graph, reroll ? chunks.folded_evaluate : plan.evaluate, budget);
+  chunks.jacobian = SplitIntoChunks(plan.graph, reroll ? chunks.folded_jacobian : plan.jacobian, budget);
   return chunks;
 }
 

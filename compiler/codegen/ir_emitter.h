@@ -21,8 +21,17 @@ namespace cdpm::codegen {
 // such loops need it at link time.
 inline constexpr const char* kDenseSolveSymbol = "cdpm_solve_dense";
 
+// The chunks of each group, as views of the plan's steps or of the folded
+// ones kept here; moving keeps the views valid, copying would not.
 struct ChunkedPlan {
-  std::vector<std::vector<Step>> initialize, evaluate, jacobian;
+  ChunkedPlan() = default;
+  ChunkedPlan(ChunkedPlan&&) = default;
+  ChunkedPlan& operator=(ChunkedPlan&&) = default;
+  ChunkedPlan(const ChunkedPlan&) = delete;
+  ChunkedPlan& operator=(const ChunkedPlan&) = delete;
+
+  std::vector<Step> folded_evaluate, folded_jacobian;
+  std::vector<std::span<const Step>> initialize, evaluate, jacobian;
 };
 
 // With `reroll`, uniform runs of evaluate and Jacobian steps become loops (compiler/codegen/reroll.h).

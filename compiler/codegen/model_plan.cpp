@@ -552,25 +552,26 @@ ModelPlan PlanModel(const AnalysedModel& analysed, bool with_jacobians) {
   return Planner(analysed, with_jacobians).Run();
 }
 
-std::vector<std::vector<Step>> SplitIntoChunks(const ir::ExprGraph& graph, const std::vector<Step>& steps,
-                                               std::size_t budget) {
-  std::vector<std::vector<Step>> chunks;
+std::vector<std::span<const Step>> SplitIntoChunks(const ir::ExprGraph& graph, std::span<const Step> steps,
+                                                   std::size_t budget) {
+  std::vector<std::span<const Step>> chunks;
   SeenNodes seen(graph.size());
   std::vector<ExprId> pending;
-  std::size_t used = 0;
-  for (const Step& step : steps) {
-    if (chunks.empty() || used >= budget) {
-      chunks.emplace_back();
+  std::size_t first = 0, used = 0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    if (k > first && used >= budget) {
+      chunks.push_back(steps.subspan(first, k - first));
       seen.Forget();
+      first = k;
       used = 0;
     }
-    used += CountNew(graph, step, seen, pending);
-    chunks.back().push_back(step);
+    used += CountNew(graph, steps[k], seen, pending);
   }
+  if (first < steps.size()) chunks.push_back(steps.subspan(first));
   return chunks;
 }
 
-std::size_t CountNodes(const ir::ExprGraph& graph, const std::vector<Step>& steps) {
+std::size_t CountNodes(const ir::ExprGraph& graph, std::span<const Step> steps) {
   SeenNodes seen(graph.size());
   std::vector<ExprId> pending;
   std::size_t count = 0;

@@ -6,6 +6,7 @@
 // Everything LLVM-specific happens later, in the emitter.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -98,11 +99,12 @@ struct ModelPlan {
 ModelPlan PlanModel(const analysis::AnalysedModel& analysed, bool with_jacobians = true);
 
 // Splits steps into chunks of about `budget` expression nodes each, so that
-// no generated function grows too large for instruction selection.
-std::vector<std::vector<Step>> SplitIntoChunks(const ir::ExprGraph& graph, const std::vector<Step>& steps,
-                                               std::size_t budget);
+// no generated function grows too large for instruction selection. The
+// chunks are views of `steps`.
+std::vector<std::span<const Step>> SplitIntoChunks(const ir::ExprGraph& graph, std::span<const Step> steps,
+                                                   std::size_t budget);
 
 // Expression nodes reachable from the steps (a size measure of the code).
-std::size_t CountNodes(const ir::ExprGraph& graph, const std::vector<Step>& steps);
+std::size_t CountNodes(const ir::ExprGraph& graph, std::span<const Step> steps);
 
 }  // namespace cdpm::codegen
