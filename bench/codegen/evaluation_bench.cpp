@@ -49,32 +49,25 @@ const runtime::CompiledModel& Chain() {
   return model;
 }
 
+// `rhs(y, ydot)` evaluates a hand-written right-hand side of `n` unknowns.
+template <typename Rhs>
+void RunHandwritten(benchmark::State& state, std::size_t n, Rhs rhs) {
+  std::vector<double> y = RandomPoint(n), ydot(n);
+  for (auto _ : state) {
+    rhs(y.data(), ydot.data());
+    benchmark::DoNotOptimize(ydot.data());
+    benchmark::ClobberMemory();
+  }
+}
+
 void BM_Hires_Generated(benchmark::State& state) { RunGenerated(state, Hires()); }
-void BM_Hires_Handwritten(benchmark::State& state) {
-  std::vector<double> y = RandomPoint(8), ydot(8);
-  for (auto _ : state) {
-    HiresRhs(y.data(), ydot.data());
-    benchmark::DoNotOptimize(ydot.data());
-    benchmark::ClobberMemory();
-  }
-}
+void BM_Hires_Handwritten(benchmark::State& state) { RunHandwritten(state, 8, HiresRhs); }
 void BM_Pollu_Generated(benchmark::State& state) { RunGenerated(state, Pollu()); }
-void BM_Pollu_Handwritten(benchmark::State& state) {
-  std::vector<double> y = RandomPoint(20), ydot(20);
-  for (auto _ : state) {
-    PolluRhs(y.data(), ydot.data());
-    benchmark::DoNotOptimize(ydot.data());
-    benchmark::ClobberMemory();
-  }
-}
+void BM_Pollu_Handwritten(benchmark::State& state) { RunHandwritten(state, 20, PolluRhs); }
 void BM_Chain1000_Generated(benchmark::State& state) { RunGenerated(state, Chain()); }
 void BM_Chain1000_Handwritten(benchmark::State& state) {
-  std::vector<double> x = RandomPoint(kChainStates), ydot(kChainStates);
-  for (auto _ : state) {
-    ChainRhs(kChainStates, 1.0, 0.1, x.data(), ydot.data());
-    benchmark::DoNotOptimize(ydot.data());
-    benchmark::ClobberMemory();
-  }
+  RunHandwritten(state, kChainStates,
+                 [](const double* x, double* ydot) { ChainRhs(kChainStates, 1.0, 0.1, x, ydot); });
 }
 
 // Each optimisation level's cost per call (arguments: model 0 = the flat
