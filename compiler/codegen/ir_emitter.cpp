@@ -536,8 +536,8 @@ void ModuleEmitter::EmitRepetition(const Repetition& repetition) {
 
 void ModuleEmitter::EmitStep(const Step& step) {
   switch (step.kind) {
-    case Step::Kind::Loop: EmitLoop(step.loop); break;
-    case Step::Kind::Repeat: EmitRepetition(step.repeat); break;
+    case Step::Kind::Loop: EmitLoop(*step.loop); break;
+    case Step::Kind::Repeat: EmitRepetition(*step.repeat); break;
     case Step::Kind::Assign: EmitAssignment(step.assign); break;
   }
 }

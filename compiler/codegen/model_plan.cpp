@@ -30,6 +30,25 @@ Slot ModelPlan::LeafSlot(const ir::Node& leaf) const {
 
 namespace {
 
+// Calls `visit` with every expression a step evaluates (kNoExpr included).
+template <typename Visit>
+void ForEachRoot(const Step& step, Visit&& visit) {
+  visit(step.assign.value);
+  visit(step.assign.cj_term);
+  if (step.loop) {
+    for (ExprId id : step.loop->matrix) visit(id);
+    for (ExprId id : step.loop->vector) visit(id);
+    for (ExprId id : step.loop->solutions) visit(id);
+    visit(step.loop->determinant);
+  }
+  if (step.repeat) {
+    for (const Assignment& assignment : step.repeat->body) {
+      visit(assignment.value);
+      visit(assignment.cj_term);
+    }
+  }
+}
+
 constexpr std::int64_t kNotAnUnknown = -1;
 // Right-hand sides per factorisation of a loop's sensitivity matrix: bounds
 // the stack the generated solve uses, whatever the number of states.
@@ -237,7 +256,7 @@ void Planner::PlanOdeRhs() {
     if (block.is_loop) {
       Step step;
       step.kind = Step::Kind::Loop;
-      step.loop = PlanLoop(block);
+      step.loop = std::make_shared<const LoopSolve>(PlanLoop(block));
       plan_.evaluate.push_back(std::move(step));
       continue;
     }
@@ -355,7 +374,7 @@ std::vector<SparseRow> Planner::LoopTotalDerivatives(const analysis::EvaluationB
   for (std::size_t first = 0; first < columns.size(); first += kSensitivityColumnsPerSolve) {
     Step step;
     step.kind = Step::Kind::Loop;
-    LoopSolve& sensitivity = step.loop;
+    LoopSolve sensitivity;
     sensitivity.mode = LoopSolve::Mode::Linear;
     sensitivity.matrix = matrix;
     const std::size_t last = std::min(columns.size(), first + kSensitivityColumnsPerSolve);
@@ -369,6 +388,7 @@ std::vector<SparseRow> Planner::LoopTotalDerivatives(const analysis::EvaluationB
         totals[i].emplace_back(columns[c], leaf);
       }
     }
+    step.loop = std::make_shared<const LoopSolve>(std::move(sensitivity));
     plan_.jacobian.push_back(std::move(step));
   }
   return totals;
@@ -466,14 +486,7 @@ void Planner::HoistParameterExpressions() {
     }
   };
   for (const std::vector<Step>* steps : {&plan_.evaluate, &plan_.jacobian}) {
-    for (const Step& step : *steps) {
-      visit(step.assign.value);
-      visit(step.assign.cj_term);
-      for (ExprId id : step.loop.matrix) visit(id);
-      for (ExprId id : step.loop.vector) visit(id);
-      for (ExprId id : step.loop.solutions) visit(id);
-      visit(step.loop.determinant);
-    }
+    for (const Step& step : *steps) ForEachRoot(step, visit);
   }
   std::sort(hoisted.begin(), hoisted.end());
   for (ExprId id : hoisted) {
@@ -528,13 +541,8 @@ class SeenNodes {
 
 std::size_t CountNew(const ir::ExprGraph& graph, const Step& step, SeenNodes& seen, std::vector<ExprId>& pending) {
   std::size_t count = 0;
-  pending.assign({step.assign.value, step.assign.cj_term, step.loop.determinant});
-  for (const Assignment& assignment : step.repeat.body) {
-    pending.push_back(assignment.value);
-    pending.push_back(assignment.cj_term);
-  }
-  for (const std::vector<ExprId>* list : {&step.loop.matrix, &step.loop.vector, &step.loop.solutions})
-    pending.insert(pending.end(), list->begin(), list->end());
+  pending.clear();
+  ForEachRoot(step, [&](ExprId root) { pending.push_back(root); });
   while (!pending.empty()) {
     ExprId id = pending.back();
     pending.pop_back();
@@ -543,7 +551,7 @@ std::size_t CountNew(const ir::ExprGraph& graph, const Step& step, SeenNodes& se
     const ir::Node& node = graph.node(id);
     for (int i = 0; i < ir::Arity(node.op); ++i) pending.push_back(node.operands[i]);
   }
-  return count + 1 + step.repeat.body.size();  // the stores
+  return count + (step.repeat ? step.repeat->body.size() : 1);  // the stores
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 // Everything LLVM-specific happens later, in the emitter.
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -65,11 +66,13 @@ struct Repetition {
   std::uint32_t count = 0;
 };
 
+// Loops and repetitions are rare and large, assignments many and small: the
+// first two live out of line, so a huge model's steps stay compact.
 struct Step {
   enum class Kind : std::uint8_t { Assign, Loop, Repeat } kind = Kind::Assign;
-  Assignment assign;
-  LoopSolve loop;
-  Repetition repeat;
+  Assignment assign;                         // Kind::Assign
+  std::shared_ptr<const LoopSolve> loop;     // Kind::Loop
+  std::shared_ptr<const Repetition> repeat;  // Kind::Repeat
 };
 
 struct ModelPlan {

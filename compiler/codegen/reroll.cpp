@@ -145,7 +145,7 @@ class Folder {
     for (std::size_t first = 0; first < steps_.size();) {
       std::optional<Step> repeat = LongestRun(first);
       if (repeat) {
-        first += repeat->repeat.count * repeat->repeat.body.size();
+        first += repeat->repeat->count * repeat->repeat->body.size();
         folded.push_back(std::move(*repeat));
       } else {
         folded.push_back(steps_[first]);
@@ -225,9 +225,7 @@ class Folder {
   }
 
   std::optional<Step> Fold(std::size_t first, std::size_t period, std::uint32_t count) {
-    Step step;
-    step.kind = Step::Kind::Repeat;
-    Repetition& repetition = step.repeat;
+    Repetition repetition;
     repetition.count = count;
     std::vector<std::pair<ExprId, std::int64_t>> reads;
     std::vector<std::pair<Slot, std::int64_t>> slots;
@@ -254,6 +252,9 @@ class Folder {
       if (stride == 0 && WrittenByRun(repetition, slot)) return std::nullopt;  // it would be read before the loop
     for (const auto& read : reads)
       if (read.second != 0) repetition.moving.push_back(read);
+    Step step;
+    step.kind = Step::Kind::Repeat;
+    step.repeat = std::make_shared<const Repetition>(std::move(repetition));
     return step;
   }
 

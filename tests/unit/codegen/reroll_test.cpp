@@ -106,7 +106,7 @@ TEST(Reroll, FoldsAUniformChainIntoOneLoopPerGroup) {
   Folded folded = FoldPlan(chain.builder.OdeInOrder());
   // x0' stands alone; x1' .. x39' are one computation, one state further on each time.
   ASSERT_EQ(Kinds(folded.evaluate), (std::vector{Step::Kind::Assign, Step::Kind::Repeat}));
-  const codegen::Repetition& rhs = folded.evaluate[1].repeat;
+  const codegen::Repetition& rhs = *folded.evaluate[1].repeat;
   EXPECT_EQ(rhs.count, 39u);
   EXPECT_EQ(rhs.target_strides, (std::vector<std::int64_t>{1}));
   EXPECT_EQ(rhs.body.at(0).target.index, 1u);
@@ -114,7 +114,7 @@ TEST(Reroll, FoldsAUniformChainIntoOneLoopPerGroup) {
   // Column j of the sparse Jacobian holds -a (row j) and b cos(xj) (row j+1);
   // the last column only -a.
   ASSERT_EQ(Kinds(folded.jacobian), (std::vector{Step::Kind::Repeat, Step::Kind::Assign}));
-  const codegen::Repetition& columns = folded.jacobian[0].repeat;
+  const codegen::Repetition& columns = *folded.jacobian[0].repeat;
   EXPECT_EQ(columns.count, 39u);
   EXPECT_EQ(columns.target_strides, (std::vector<std::int64_t>{2, 2}));
   EXPECT_EQ(columns.moving.size(), 1u);  // xj in cos(xj)
@@ -160,8 +160,8 @@ TEST(Reroll, ARecurrenceThroughVarsRunsInOrder) {
   for (int i = 0; i < n; ++i) builder.SetDdt(x[i], builder.Op(Op::Neg, s[i]));
   Folded folded = FoldPlan(builder.OdeInOrder());
   ASSERT_EQ(Kinds(folded.evaluate), (std::vector{Step::Kind::Assign, Step::Kind::Repeat, Step::Kind::Repeat}));
-  EXPECT_EQ(folded.evaluate[1].repeat.count, static_cast<std::uint32_t>(n - 1));
-  EXPECT_EQ(folded.evaluate[2].repeat.count, static_cast<std::uint32_t>(n));
+  EXPECT_EQ(folded.evaluate[1].repeat->count, static_cast<std::uint32_t>(n - 1));
+  EXPECT_EQ(folded.evaluate[2].repeat->count, static_cast<std::uint32_t>(n));
   ExpectSameAsUnrolled(builder.OdeInOrder());
 }
 
@@ -183,8 +183,8 @@ TEST(Reroll, NeverReadsBeforeTheLoopWhatTheLoopWrites) {
   ASSERT_GE(folded.evaluate.size(), 2u);
   EXPECT_EQ(folded.evaluate[0].kind, Step::Kind::Assign);  // a0
   ASSERT_EQ(folded.evaluate[1].kind, Step::Kind::Repeat);   // (b(i-1), ai) for i = 1 .. n-1
-  EXPECT_EQ(folded.evaluate[1].repeat.body.size(), 2u);
-  EXPECT_EQ(folded.evaluate[1].repeat.count, static_cast<std::uint32_t>(n - 1));
+  EXPECT_EQ(folded.evaluate[1].repeat->body.size(), 2u);
+  EXPECT_EQ(folded.evaluate[1].repeat->count, static_cast<std::uint32_t>(n - 1));
   ExpectSameAsUnrolled(builder.OdeInOrder());
 }
 
