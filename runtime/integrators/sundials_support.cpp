@@ -12,6 +12,14 @@
 
 namespace cdpm::runtime::sundials_support {
 
+namespace {
+
+std::string ModelRemedy(int model_status) {
+  return ModelStatusRemedy(model_status, "set MaxTimeStep, or check the model where it divides, takes sqrt or log");
+}
+
+}  // namespace
+
 bool UsesSparseLinearSolver(const CompiledModel& model) {
   const bool has_sparse_jacobian = model.dae ? model.dae_sparse_jacobian != nullptr
                                              : model.ode_sparse_jacobian != nullptr;
@@ -126,14 +134,6 @@ void ApplyProperties(const PropertySetters& set, void* memory, const Properties&
     check(set.min_step(memory, properties.min_time_step), (prefix + "SetMinStep").c_str());
   }
 }
-
-namespace {
-
-std::string ModelRemedy(int model_status) {
-  return ModelStatusRemedy(model_status, "set MaxTimeStep, or check the model where it divides, takes sqrt or log");
-}
-
-}  // namespace
 
 Status SolveFailureStatus(const AlgorithmInfo& info, double t, SolveFailure kind, const std::string& flag_name,
                           const CallbackRecord& record, long max_num_steps, const MethodRemedies& remedies) {
