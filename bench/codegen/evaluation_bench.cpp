@@ -70,16 +70,17 @@ void BM_Chain1000_Handwritten(benchmark::State& state) {
                  [](const double* x, double* ydot) { ChainRhs(kChainStates, 1.0, 0.1, x, ydot); });
 }
 
-// Each optimisation level's cost per call (arguments: model 0 = the flat
-// model of the compile-time benchmark, sin-heavy, 1 = the chain, arithmetic
-// only; size; level 0, 1 or 2), for choosing the level by model size.
+// Each optimisation level's cost per call (arguments: model 0 = the distinct
+// flat model of the compile-time benchmark, sin-heavy, every equation its own
+// code; 1 = the chain, arithmetic only, folded into a loop; size; level 0, 1
+// or 2), for choosing the level by model size.
 void BM_AtLevel_Generated(benchmark::State& state) {
   static std::map<std::vector<std::int64_t>, runtime::CompiledModel> models;
   std::vector<std::int64_t> key{state.range(0), state.range(1), state.range(2)};
   auto found = models.find(key);
   if (found == models.end()) {
     const int size = static_cast<int>(key[1]);
-    const std::string source = key[0] == 0 ? FlatSource(size) : ChainSource(size);
+    const std::string source = key[0] == 0 ? DistinctFlatSource(size) : ChainSource(size);
     found = models.emplace(key, CompileSource(source, nullptr, 2, static_cast<int>(key[2]), false)).first;
   }
   RunGenerated(state, found->second);
