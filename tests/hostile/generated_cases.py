@@ -11,8 +11,9 @@ MIB = 1024 * 1024
 
 # The scale cases below (a million terms, a megabyte-long line, 20,000 models,
 # 100,000 equations, 5,000 compiled links) test that no stage grows worse than linearly; they are allowed more
-# than the one second of CPU time every other case gets.
-SCALE_CPU_SECONDS = 4
+# than the one second of CPU time every other case gets. Measured in a Release build: the million-term sum
+# 1.6 s, the 100,000-link var chain 0.6-0.9 s, the others under 0.5 s.
+SCALE_CPU_SECONDS = 3
 
 
 def header(exit_code, *stderr, args=None, cpu_limit=None):
