@@ -47,15 +47,6 @@ void EmitInParallel(const ModelPlan& plan, const ChunkedPlan& chunks, std::vecto
   for (std::thread& worker : workers) worker.join();
 }
 
-// Expression nodes of the generated evaluation and Jacobian code, a folded
-// run counted once: what decides how long instruction selection takes.
-std::size_t CodeSize(const ModelPlan& plan, const ChunkedPlan& chunks) {
-  std::size_t nodes = 0;
-  for (const auto* group : {&chunks.evaluate, &chunks.jacobian})
-    for (std::span<const Step> chunk : *group) nodes += CountNodes(plan.graph, chunk);
-  return nodes;
-}
-
 double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -105,6 +96,8 @@ llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedMode
 
   start = std::chrono::steady_clock::now();
   std::vector<PendingModule> modules = PartitionModules(chunks, options.threads);
+  for (PendingModule& pending : modules)
+    pending.contents.for_fast_selection = session_options.level == jit::OptimizationLevel::O0;
   EmitInParallel(plan, chunks, modules, options.threads);
   statistics.emit_seconds = SecondsSince(start);
   statistics.chunks = AllChunks(chunks).size();

@@ -21,7 +21,9 @@ llvm::Expected<std::string> EmitNative(const analysis::AnalysedModel& analysed, 
                                    analysed.model.name.c_str(), error.what());
   }
   ChunkedPlan chunks = ChunkPlan(plan, CompileOptions{}.chunk_budget);
+  const jit::OptimizationLevel level = LevelForSize(CodeSize(plan, chunks));
   ModuleContents contents;
+  contents.for_fast_selection = level == jit::OptimizationLevel::O0;
   contents.chunks = AllChunks(chunks);
   contents.entry_points = true;
   contents.metadata = true;
@@ -36,10 +38,9 @@ llvm::Expected<std::string> EmitNative(const analysis::AnalysedModel& analysed, 
     module->print(stream, nullptr);
     return stream.str();
   }
-  std::size_t nodes = CountNodes(plan.graph, plan.evaluate) + CountNodes(plan.graph, plan.jacobian);
   return jit::EmitNativeFile(*module, output == NativeOutput::Assembly ? jit::NativeFileKind::Assembly
                                                                        : jit::NativeFileKind::Object,
-                             LevelForSize(nodes));
+                             level);
 }
 
 }  // namespace cdpm::codegen

@@ -158,6 +158,7 @@ llvm::Function* ModuleEmitter::ChunkFunction(ChunkRef ref) {
     function->addFnAttr(llvm::Attribute::NoInline);
   }
   for (unsigned i = kY; i <= kJac; ++i) function->addParamAttr(i, llvm::Attribute::NoAlias);
+  if (contents_.for_fast_selection) function->addFnAttr("no-builtins");
   return function;
 }
 
@@ -793,6 +794,13 @@ ChunkedPlan ChunkPlan(const ModelPlan& plan, std::size_t budget, bool reroll) {
   chunks.evaluate = SplitIntoChunks(plan.graph, reroll ? chunks.folded_evaluate : plan.evaluate, budget);
   chunks.jacobian = SplitIntoChunks(plan.graph, reroll ? chunks.folded_jacobian : plan.jacobian, budget);
   return chunks;
+}
+
+std::size_t CodeSize(const ModelPlan& plan, const ChunkedPlan& chunks) {
+  std::size_t nodes = 0;
+  for (const auto* group : {&chunks.evaluate, &chunks.jacobian})
+    for (std::span<const Step> chunk : *group) nodes += CountNodes(plan.graph, chunk);
+  return nodes;
 }
 
 std::string ChunkName(const ModelPlan& plan, ChunkRef ref) {

@@ -48,6 +48,10 @@ struct ModuleContents {
   bool entry_points = false;     // the C ABI functions
   bool metadata = false;         // counts, names and the sparsity pattern as data, for `emit --obj`
   bool chunks_private = false;   // true when the whole model is in this one module
+  // Compiled at O0: chunks are marked "no-builtins", because fast instruction
+  // selection leaves every call to a function LLVM knows (sin, cos, ...) to
+  // the slow selector, one call at a time.
+  bool for_fast_selection = false;
 };
 
 std::unique_ptr<llvm::Module> EmitModule(llvm::LLVMContext& context, const ModelPlan& plan, const ChunkedPlan& chunks,
@@ -55,6 +59,10 @@ std::unique_ptr<llvm::Module> EmitModule(llvm::LLVMContext& context, const Model
 
 // Every chunk of every group.
 std::vector<ChunkRef> AllChunks(const ChunkedPlan& chunks);
+
+// Expression nodes of the generated evaluation and Jacobian code, a folded
+// run counted once: what decides how long instruction selection takes.
+std::size_t CodeSize(const ModelPlan& plan, const ChunkedPlan& chunks);
 
 // The symbol of a chunk's function; external unless its module has the entry points.
 std::string ChunkName(const ModelPlan& plan, ChunkRef ref);
