@@ -40,8 +40,9 @@ struct CompileOptions {
 // most about 2 times slower. O1 saves little over O2: its back end does the
 // same work. Measured (CPU seconds, source to first call, flat model with
 // Jacobians, 2 threads): 18k nodes O2 0.95, O0 0.42; 180k nodes O2 8.4,
-// O1 7.4, O0 2.0. Per call at 10,000 equations, O0 against O2: 1.0-1.7x
-// (sin-heavy flat model), 2.0x (arithmetic chain). See docs/architecture.md.
+// O1 7.4, O0 2.0. Per call at 10,000 equations, O0 against O2: 1.8x (the
+// distinct flat model, sin-heavy). `nodes` is counted after folding, so
+// uniform models, whose loops O0 would slow 5.6x, get O2. See docs/architecture.md.
 jit::OptimizationLevel LevelForSize(std::size_t nodes);
 
 llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedModel& analysed,
