@@ -101,6 +101,10 @@ class ModuleEmitter {
   template <typename Body>
   void CountedLoop(std::uint64_t count, const char* name, Body body);
   std::optional<Slot> MemorySlot(ExprId id) const;
+  // Emits root's DAG in post order into `values`. `terminal` gives the value
+  // of a node that needs no operands emitted, or null for a node computed here.
+  template <typename Terminal>
+  llvm::Value* EmitDag(ExprId root, std::unordered_map<ExprId, llvm::Value*>& values, Terminal terminal);
   llvm::Value* Emit(ExprId root);
   llvm::Value* EmitOp(const ir::Node& node, llvm::Value* a, llvm::Value* b, llvm::Value* c);
   llvm::Value* AsDouble(llvm::Value* value);
@@ -292,31 +296,38 @@ std::optional<Slot> ModuleEmitter::MemorySlot(ExprId id) const {
   return std::nullopt;
 }
 
-llvm::Value* ModuleEmitter::Emit(ExprId root) {
-  if (auto found = cache_.find(root); found != cache_.end()) return found->second;
+template <typename Terminal>
+llvm::Value* ModuleEmitter::EmitDag(ExprId root, std::unordered_map<ExprId, llvm::Value*>& values, Terminal terminal) {
+  if (auto found = values.find(root); found != values.end()) return found->second;
   std::vector<std::pair<ExprId, bool>> pending{{root, false}};
   while (!pending.empty()) {
     auto [id, operands_ready] = pending.back();
     pending.pop_back();
-    if (cache_.count(id)) continue;
+    if (values.count(id)) continue;
     const ir::Node& node = plan_.graph.node(id);
-    if (node.op == Op::Constant) {
-      cache_[id] = llvm::ConstantFP::get(Double(), node.value);
-    } else if (node.op == Op::Time) {
-      cache_[id] = function_->getArg(kTime);
-    } else if (std::optional<Slot> slot = MemorySlot(id)) {
-      cache_[id] = b_.CreateLoad(Double(), Pointer(*slot));
+    if (llvm::Value* value = operands_ready ? nullptr : terminal(id)) {
+      values[id] = value;
     } else if (!operands_ready) {
       pending.push_back({id, true});
       for (int i = 0; i < ir::Arity(node.op); ++i)
-        if (!cache_.count(node.operands[i])) pending.push_back({node.operands[i], false});
+        if (!values.count(node.operands[i])) pending.push_back({node.operands[i], false});
     } else {
       llvm::Value* operands[3] = {nullptr, nullptr, nullptr};
-      for (int i = 0; i < ir::Arity(node.op); ++i) operands[i] = cache_.at(node.operands[i]);
-      cache_[id] = EmitOp(node, operands[0], operands[1], operands[2]);
+      for (int i = 0; i < ir::Arity(node.op); ++i) operands[i] = values.at(node.operands[i]);
+      values[id] = EmitOp(node, operands[0], operands[1], operands[2]);
     }
   }
-  return cache_.at(root);
+  return values.at(root);
+}
+
+llvm::Value* ModuleEmitter::Emit(ExprId root) {
+  return EmitDag(root, cache_, [&](ExprId id) -> llvm::Value* {
+    const ir::Node& node = plan_.graph.node(id);
+    if (node.op == Op::Constant) return llvm::ConstantFP::get(Double(), node.value);
+    if (node.op == Op::Time) return function_->getArg(kTime);
+    if (std::optional<Slot> slot = MemorySlot(id)) return b_.CreateLoad(Double(), Pointer(*slot));
+    return nullptr;
+  });
 }
 
 void ModuleEmitter::EmitAssignment(const Assignment& assignment) {
@@ -493,27 +504,13 @@ void ModuleEmitter::HoistInvariants(const Repetition& repetition, const std::uno
 llvm::Value* ModuleEmitter::EmitIteration(ExprId root, llvm::Value* k, const Repetition& repetition,
                                           const std::unordered_map<ExprId, bool>& moves,
                                           std::unordered_map<ExprId, llvm::Value*>& values) {
-  std::vector<std::pair<ExprId, bool>> pending{{root, false}};
-  while (!pending.empty()) {
-    auto [id, operands_ready] = pending.back();
-    pending.pop_back();
-    if (values.count(id)) continue;
-    const ir::Node& node = plan_.graph.node(id);
-    if (!moves.at(id)) {
-      values[id] = cache_.at(id);
-    } else if (std::optional<Slot> slot = MemorySlot(id)) {
-      auto found = std::lower_bound(repetition.moving.begin(), repetition.moving.end(), std::make_pair(id, INT64_MIN));
-      values[id] = b_.CreateLoad(Double(), DisplacedPointer(*slot, found->second, k));
-    } else if (!operands_ready) {
-      pending.push_back({id, true});
-      for (int i = 0; i < ir::Arity(node.op); ++i) pending.push_back({node.operands[i], false});
-    } else {
-      llvm::Value* operands[3] = {nullptr, nullptr, nullptr};
-      for (int i = 0; i < ir::Arity(node.op); ++i) operands[i] = values.at(node.operands[i]);
-      values[id] = EmitOp(node, operands[0], operands[1], operands[2]);
-    }
-  }
-  return values.at(root);
+  return EmitDag(root, values, [&](ExprId id) -> llvm::Value* {
+    if (!moves.at(id)) return cache_.at(id);  // computed before the loop
+    std::optional<Slot> slot = MemorySlot(id);
+    if (!slot) return nullptr;
+    auto found = std::lower_bound(repetition.moving.begin(), repetition.moving.end(), std::make_pair(id, INT64_MIN));
+    return b_.CreateLoad(Double(), DisplacedPointer(*slot, found->second, k));
+  });
 }
 
 // One loop for the whole run. Each iteration reads and writes memory in the
