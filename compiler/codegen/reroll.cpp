@@ -187,15 +187,13 @@ class Folder {
   // with the same displacement from each group to the next.
   std::uint32_t RunLength(std::size_t first, std::size_t period) {
     if (first + 2 * period > steps_.size()) return 1;
-    std::vector<std::vector<std::int64_t>> strides(period);
     for (std::size_t r = 0; r < period; ++r)
-      if (!Displacement(ShapeAt(first + r), ShapeAt(first + period + r), strides[r])) return 1;
+      if (!Displacement(ShapeAt(first + r), ShapeAt(first + period + r), strides_[r])) return 1;
     if (SharesWorkWithNext(first, period)) return 1;
     std::uint32_t count = 2;
-    std::vector<std::int64_t> next;
     for (std::size_t group = first + period; group + 2 * period <= steps_.size(); group += period) {
       for (std::size_t r = 0; r < period; ++r)
-        if (!Displacement(ShapeAt(group + r), ShapeAt(group + period + r), next) || next != strides[r]) return count;
+        if (!Displacement(ShapeAt(group + r), ShapeAt(group + period + r), next_) || next_ != strides_[r]) return count;
       if (SharesWorkWithNext(group, period)) return count;
       ++count;
     }
@@ -277,6 +275,9 @@ class Folder {
   const std::vector<Step>& steps_;
   Shaper shaper_;
   std::array<CachedShape, 2 * kMaximumPeriod> recent_;
+  // RunLength's displacements, kept to reuse their storage.
+  std::array<std::vector<std::int64_t>, kMaximumPeriod> strides_;
+  std::vector<std::int64_t> next_;
   std::vector<std::uint32_t> mark_;
   std::uint32_t tag_ = 0;
 };
