@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <climits>
-#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <unordered_map>
@@ -94,6 +93,7 @@ class ModuleEmitter {
   llvm::Value* WithCjTerm(const Assignment& assignment, llvm::Value* value, llvm::Value* cj_term);
   void EmitLoop(const LoopSolve& loop);
   void EmitRepetition(const Repetition& repetition);
+  std::unordered_map<ExprId, bool> MovingValues(const Repetition& repetition) const;
   void HoistInvariants(const Repetition& repetition, const std::unordered_map<ExprId, bool>& moves);
   llvm::Value* EmitIteration(ExprId root, llvm::Value* k, const Repetition& repetition,
                              const std::unordered_map<ExprId, bool>& moves,
@@ -285,16 +285,7 @@ llvm::Value* ModuleEmitter::EmitOp(const ir::Node& node, llvm::Value* a, llvm::V
   }
 }
 
-// Where a leaf or a derived parameter is read from; nothing for constants,
-// time and computed values.
-std::optional<Slot> ModuleEmitter::MemorySlot(ExprId id) const {
-  const ir::Node& node = plan_.graph.node(id);
-  if (node.op == Op::Constant || node.op == Op::Time) return std::nullopt;
-  if (auto derived = plan_.derived_slot.find(id); hoisting_ && derived != plan_.derived_slot.end())
-    return Slot{Buffer::P, static_cast<std::uint32_t>(plan_.shell.parameter_count + derived->second)};
-  if (ir::IsLeaf(node.op)) return plan_.LeafSlot(node);
-  return std::nullopt;
-}
+std::optional<Slot> ModuleEmitter::MemorySlot(ExprId id) const { return plan_.ReadSlot(id, hoisting_); }
 
 template <typename Terminal>
 llvm::Value* ModuleEmitter::EmitDag(ExprId root, std::unordered_map<ExprId, llvm::Value*>& values, Terminal terminal) {
@@ -456,15 +447,16 @@ void ModuleEmitter::EmitLoop(const LoopSolve& loop) {
   cache_.clear();
 }
 
+// How far a value read from memory moves per iteration; 0 when it stays.
+std::int64_t StrideOf(const Repetition& repetition, ExprId id) {
+  auto found = std::lower_bound(repetition.moving.begin(), repetition.moving.end(), std::make_pair(id, INT64_MIN));
+  return found != repetition.moving.end() && found->first == id ? found->second : 0;
+}
+
 // Whether each value of the body depends on the iteration: it does when
 // anything it reads from memory moves.
-std::unordered_map<ExprId, bool> MovingValues(const ir::ExprGraph& graph, const Repetition& repetition,
-                                              const std::function<bool(ExprId)>& reads_memory) {
+std::unordered_map<ExprId, bool> ModuleEmitter::MovingValues(const Repetition& repetition) const {
   std::unordered_map<ExprId, bool> moves;
-  auto stride_is_nonzero = [&](ExprId id) {
-    auto found = std::lower_bound(repetition.moving.begin(), repetition.moving.end(), std::make_pair(id, INT64_MIN));
-    return found != repetition.moving.end() && found->first == id;
-  };
   std::vector<std::pair<ExprId, bool>> pending;
   for (const Assignment& assignment : repetition.body)
     for (ExprId root : {assignment.value, assignment.cj_term})
@@ -473,9 +465,9 @@ std::unordered_map<ExprId, bool> MovingValues(const ir::ExprGraph& graph, const 
     auto [id, operands_ready] = pending.back();
     pending.pop_back();
     if (moves.count(id)) continue;
-    const ir::Node& node = graph.node(id);
-    if (reads_memory(id) || ir::IsLeaf(node.op)) {
-      moves[id] = stride_is_nonzero(id);
+    const ir::Node& node = plan_.graph.node(id);
+    if (MemorySlot(id) || ir::IsLeaf(node.op)) {
+      moves[id] = StrideOf(repetition, id) != 0;
     } else if (!operands_ready) {
       pending.push_back({id, true});
       for (int i = 0; i < ir::Arity(node.op); ++i) pending.push_back({node.operands[i], false});
@@ -508,8 +500,7 @@ llvm::Value* ModuleEmitter::EmitIteration(ExprId root, llvm::Value* k, const Rep
     if (!moves.at(id)) return cache_.at(id);  // computed before the loop
     std::optional<Slot> slot = MemorySlot(id);
     if (!slot) return nullptr;
-    auto found = std::lower_bound(repetition.moving.begin(), repetition.moving.end(), std::make_pair(id, INT64_MIN));
-    return b_.CreateLoad(Double(), DisplacedPointer(*slot, found->second, k));
+    return b_.CreateLoad(Double(), DisplacedPointer(*slot, StrideOf(repetition, id), k));
   });
 }
 
@@ -517,8 +508,7 @@ llvm::Value* ModuleEmitter::EmitIteration(ExprId root, llvm::Value* k, const Rep
 // order of the unrolled steps, so values one iteration stores are there for
 // the next; only the invariant part is computed before the loop.
 void ModuleEmitter::EmitRepetition(const Repetition& repetition) {
-  std::unordered_map<ExprId, bool> moves =
-      MovingValues(plan_.graph, repetition, [&](ExprId id) { return MemorySlot(id).has_value(); });
+  std::unordered_map<ExprId, bool> moves = MovingValues(repetition);
   HoistInvariants(repetition, moves);
   CountedLoop(repetition.count, "repeat", [&](llvm::Value* k) {
     std::unordered_map<ExprId, llvm::Value*> values;

@@ -28,6 +28,15 @@ Slot ModelPlan::LeafSlot(const ir::Node& leaf) const {
   }
 }
 
+std::optional<Slot> ModelPlan::ReadSlot(ExprId id, bool derived_in_slots) const {
+  const ir::Node& node = graph.node(id);
+  if (node.op == Op::Constant || node.op == Op::Time) return std::nullopt;
+  if (derived_in_slots && id < derived_slot.size() && derived_slot[id] != kNotDerived)
+    return Slot{Buffer::P, static_cast<std::uint32_t>(shell.parameter_count + derived_slot[id])};
+  if (ir::IsLeaf(node.op)) return LeafSlot(node);
+  return std::nullopt;
+}
+
 namespace {
 
 // Calls `visit` with every expression a step evaluates (kNoExpr included).
@@ -489,6 +498,7 @@ void Planner::HoistParameterExpressions() {
     for (const Step& step : *steps) ForEachRoot(step, visit);
   }
   std::sort(hoisted.begin(), hoisted.end());
+  plan_.derived_slot.assign(graph.size(), ModelPlan::kNotDerived);
   for (ExprId id : hoisted) {
     plan_.derived_slot[id] = static_cast<std::uint32_t>(plan_.derived.size());
     plan_.derived.push_back(id);

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <unordered_map>
@@ -84,9 +85,11 @@ struct ModelPlan {
   // Where each leaf's value lives, by the leaf's index. Defined leaves past
   // the model's own hold the Jacobian's loop sensitivities d member / d y.
   std::vector<Slot> state_value, state_derivative, algebraic_value, defined_value;
-  // Derived parameter slot k (p[parameter_count + k]) holds derived[k].
+  // Derived parameter slot k (p[parameter_count + k]) holds derived[k];
+  // derived_slot maps a node id back to k (kNotDerived for the rest).
+  static constexpr std::uint32_t kNotDerived = UINT32_MAX;
   std::vector<ir::ExprId> derived;
-  std::unordered_map<ir::ExprId, std::uint32_t> derived_slot;
+  std::vector<std::uint32_t> derived_slot;
 
   std::vector<Step> initialize;  // parameters, derived slots, unknowns, inputs
   std::vector<Step> evaluate;    // ode_rhs or dae_residual, outputs included
@@ -95,6 +98,10 @@ struct ModelPlan {
   std::vector<std::int64_t> dense_positions;  // column-major index of each nonzero
 
   Slot LeafSlot(const ir::Node& leaf) const;
+  // Where code reads the value of node `id` from: a leaf's slot or, when
+  // `derived_in_slots`, a derived parameter's; nothing for constants, time
+  // and values computed in place.
+  std::optional<Slot> ReadSlot(ir::ExprId id, bool derived_in_slots) const;
 };
 
 // Without `with_jacobians` the plan has no Jacobian steps; the runtime then

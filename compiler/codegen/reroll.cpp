@@ -62,9 +62,7 @@ bool Displacement(const Shape& a, const Shape& b, std::vector<std::int64_t>& str
 class Shaper {
  public:
   explicit Shaper(const ModelPlan& plan)
-      : plan_(plan), stamp_(plan.graph.size(), 0), position_(plan.graph.size(), 0), derived_(plan.graph.size(), kNoEntry) {
-    for (const auto& [id, slot] : plan.derived_slot) derived_[id] = slot;
-  }
+      : plan_(plan), stamp_(plan.graph.size(), 0), position_(plan.graph.size(), 0) {}
 
   // Refills `shape`, reusing its storage.
   void Of(const Step& step, Shape& shape) {
@@ -92,14 +90,10 @@ class Shaper {
       return true;
     }
     if (node.op == Op::Time) return true;
-    if (derived_[id] != kNoEntry) {
-      entry.reads_memory = true;
-      entry.slot = {Buffer::P, static_cast<std::uint32_t>(plan_.shell.parameter_count + derived_[id])};
-      return true;
-    }
-    if (!ir::IsLeaf(node.op)) return false;
+    std::optional<Slot> slot = plan_.ReadSlot(id, true);
+    if (!slot) return false;
     entry.reads_memory = true;
-    entry.slot = plan_.LeafSlot(node);
+    entry.slot = *slot;
     return true;
   }
 
@@ -130,7 +124,6 @@ class Shaper {
 
   const ModelPlan& plan_;
   std::vector<std::uint32_t> stamp_, position_;
-  std::vector<std::uint32_t> derived_;  // by node: its derived parameter slot, or kNoEntry
   std::uint32_t generation_ = 0;
   std::vector<std::pair<ExprId, bool>> pending_;
 };
