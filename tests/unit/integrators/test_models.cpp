@@ -1,6 +1,8 @@
 #include "tests/unit/integrators/test_models.h"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace cdpm::test {
 
@@ -16,6 +18,17 @@ CompiledModel OdeModel(const char* name, std::size_t parameters, std::size_t unk
   model.parameter_storage = parameters;
   model.unknown_count = unknowns;
   for (std::size_t i = 0; i < unknowns; ++i) model.unknown_names.push_back(std::string("y").append(std::to_string(i + 1)));
+  return model;
+}
+
+// A DAE model whose unknowns are differential where `differential_ids` is 1.
+CompiledModel DaeModel(const char* name, std::vector<double> differential_ids, runtime::InitializeFn initialize,
+                       runtime::DaeResidualFn residual) {
+  CompiledModel model = OdeModel(name, 0, differential_ids.size());
+  model.dae = true;
+  model.initialize = initialize;
+  model.dae_residual = residual;
+  model.differential_ids = std::move(differential_ids);
   return model;
 }
 
@@ -371,12 +384,8 @@ CompiledModel VdpolModel() {
 }
 
 CompiledModel RoberDaeModel() {
-  CompiledModel model = OdeModel("RoberDae", 0, 3);
-  model.dae = true;
-  model.initialize = RoberInit;
-  model.dae_residual = RoberResidual;
+  CompiledModel model = DaeModel("RoberDae", {1, 1, 0}, RoberInit, RoberResidual);
   model.dae_jacobian = RoberDaeJacobian;
-  model.differential_ids = {1, 1, 0};
   return model;
 }
 
@@ -419,11 +428,7 @@ CompiledModel JumpModel() {
 }
 
 CompiledModel UnsolvableAlgebraicModel() {
-  CompiledModel model = OdeModel("UnsolvableAlgebraic", 0, 2);
-  model.dae = true;
-  model.initialize = UnsolvableInit;
-  model.dae_residual = UnsolvableResidual;
-  model.differential_ids = {1, 0};
+  CompiledModel model = DaeModel("UnsolvableAlgebraic", {1, 0}, UnsolvableInit, UnsolvableResidual);
   return model;
 }
 
@@ -446,63 +451,39 @@ CompiledModel NanOnceModel() {
 }
 
 CompiledModel SingularAlgebraicModel() {
-  CompiledModel model = OdeModel("SingularAlgebraic", 0, 2);
-  model.dae = true;
+  CompiledModel model = DaeModel("SingularAlgebraic", {1, 0}, DaeFailureInit, SingularAlgebraicResidual);
   model.unknown_names = {"x", "z"};
-  model.initialize = DaeFailureInit;
-  model.dae_residual = SingularAlgebraicResidual;
   model.dae_jacobian = SingularAlgebraicJacobian;
-  model.differential_ids = {1, 0};
   return model;
 }
 
 CompiledModel SingularAfterHalfSecondModel() {
-  CompiledModel model = OdeModel("SingularAfterHalfSecond", 0, 2);
-  model.dae = true;
+  CompiledModel model = DaeModel("SingularAfterHalfSecond", {1, 0}, DaeFailureInit, DecoupledResidual);
   model.unknown_names = {"x", "z"};
-  model.initialize = DaeFailureInit;
-  model.dae_residual = DecoupledResidual;
   model.dae_jacobian = SingularAfterHalfSecondJacobian;
-  model.differential_ids = {1, 0};
   return model;
 }
 
 CompiledModel DaeNanOnceModel() {
-  CompiledModel model = OdeModel("DaeNanOnce", 0, 1);
-  model.dae = true;
+  CompiledModel model = DaeModel("DaeNanOnce", {1}, NanOnceInit, DaeNanOnceResidual);
   model.unknown_names = {"x"};
-  model.initialize = NanOnceInit;
-  model.dae_residual = DaeNanOnceResidual;
-  model.differential_ids = {1};
   return model;
 }
 
 CompiledModel NanResidualAfterHalfSecondModel() {
-  CompiledModel model = OdeModel("NanResidualAfterHalfSecond", 0, 1);
-  model.dae = true;
+  CompiledModel model = DaeModel("NanResidualAfterHalfSecond", {1}, DaeDecayInit, NanResidualAfterHalfSecond);
   model.unknown_names = {"x"};
-  model.initialize = DaeDecayInit;
-  model.dae_residual = NanResidualAfterHalfSecond;
-  model.differential_ids = {1};
   return model;
 }
 
 CompiledModel DaeJumpModel() {
-  CompiledModel model = OdeModel("DaeJump", 0, 1);
-  model.dae = true;
-  model.initialize = DaeZeroInit;
-  model.dae_residual = DaeJumpResidual;
-  model.differential_ids = {1};
+  CompiledModel model = DaeModel("DaeJump", {1}, DaeZeroInit, DaeJumpResidual);
   return model;
 }
 
 CompiledModel DaeWrongJacobianModel() {
-  CompiledModel model = OdeModel("DaeWrongJacobian", 0, 1);
-  model.dae = true;
-  model.initialize = DaeZeroInit;
-  model.dae_residual = DaeStiffRelaxationResidual;
+  CompiledModel model = DaeModel("DaeWrongJacobian", {1}, DaeZeroInit, DaeStiffRelaxationResidual);
   model.dae_jacobian = DaeWrongSignJacobian;
-  model.differential_ids = {1};
   return model;
 }
 
