@@ -1,11 +1,30 @@
 #include "compiler/jit/jit_session.h"
 
+#include <llvm/ExecutionEngine/JITLink/EHFrameSupport.h>
 #include <llvm/ExecutionEngine/Orc/Core.h>
 #include <llvm/ExecutionEngine/Orc/ExecutionUtils.h>
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
+#include <llvm/ExecutionEngine/Orc/ObjectLinkingLayer.h>
 #include <llvm/ExecutionEngine/Orc/ThreadSafeModule.h>
 
 namespace cdpm::jit {
+
+namespace {
+
+// JITLink rather than RuntimeDyld: it places each object's sections in one
+// block and reaches other objects and the process through GOT and PLT
+// entries, so the small code model is safe, and it reports a relocation out
+// of range as an error where RuntimeDyld's release build truncates it.
+llvm::Expected<std::unique_ptr<llvm::orc::ObjectLayer>> CreateLinkingLayer(llvm::orc::ExecutionSession& session,
+                                                                          const llvm::Triple&) {
+  auto layer = std::make_unique<llvm::orc::ObjectLinkingLayer>(session);
+  // Unwind tables let debuggers, profilers and sanitizers walk through generated frames.
+  layer->addPlugin(std::make_unique<llvm::orc::EHFrameRegistrationPlugin>(
+      session, std::make_unique<llvm::jitlink::InProcessEHFrameRegistrar>()));
+  return layer;
+}
+
+}  // namespace
 
 Session::Session(std::unique_ptr<llvm::orc::LLJIT> jit)
     : jit_(std::move(jit)), triple_(jit_->getTargetTriple().str()) {}
@@ -18,9 +37,16 @@ llvm::Expected<std::unique_ptr<Session>> Session::Create(const SessionOptions& o
   if (!machine_builder) return machine_builder.takeError();
   // Without this the JIT's back end runs at its default level whatever `level` says.
   machine_builder->setCodeGenOptLevel(CodeGenLevel(options.level));
+  // The JIT's default, the large code model, sends every call of a C
+  // function through the slow instruction selector at O0 and materialises
+  // each constant's address at O2; position-independent code in the small
+  // model is what a shared library gets.
+  machine_builder->setCodeModel(llvm::CodeModel::Small);
+  machine_builder->setRelocationModel(llvm::Reloc::PIC_);
   llvm::orc::LLJITBuilder builder;
   builder.setJITTargetMachineBuilder(std::move(*machine_builder));
   builder.setNumCompileThreads(options.compile_threads);
+  builder.setObjectLinkingLayerCreator(CreateLinkingLayer);
   auto jit = builder.create();
   if (!jit) return jit.takeError();
 
