@@ -36,13 +36,12 @@ struct CompileOptions {
 // The optimisation level for a model of `nodes` expression nodes (equations
 // and Jacobian). Below 50,000 nodes O2, whose code matches hand-written -O2
 // C++; from there O0 (no IR passes, fast instruction selection and register
-// allocation), which compiles about 4 times faster and whose calls are at
-// most about 2 times slower. O1 saves little over O2: its back end does the
-// same work. Measured (CPU seconds, source to first call, flat model with
-// Jacobians, 2 threads): 18k nodes O2 0.95, O0 0.42; 180k nodes O2 8.4,
-// O1 7.4, O0 2.0. Per call at 10,000 equations, O0 against O2: 1.8x (the
-// distinct flat model, sin-heavy). `nodes` is counted after folding, so
-// uniform models, whose loops O0 would slow 5.6x, get O2. See docs/architecture.md.
+// allocation), which compiles 7 to 9 times faster and whose calls are 1.2 to
+// 1.6 times slower. O1 saves little over O2: its back end does the same work.
+// Measured (CPU seconds, source to first call, distinct flat model with
+// Jacobians, 2 threads): 20k nodes O2 0.93, O0 0.12; 200k nodes O2 8.8,
+// O1 6.1, O0 1.0. `nodes` is counted after folding, so uniform models, whose
+// loops O0 would slow 6.7 times, get O2. See docs/architecture.md.
 jit::OptimizationLevel LevelForSize(std::size_t nodes);
 
 llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedModel& analysed,
