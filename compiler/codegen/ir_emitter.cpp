@@ -485,9 +485,14 @@ void ModuleEmitter::HoistInvariants(const Repetition& repetition, const std::uno
   for (const Assignment& assignment : repetition.body)
     for (ExprId root : {assignment.value, assignment.cj_term})
       if (root != kNoExpr && !moves.at(root)) Emit(root);
-  for (const auto& [id, moving] : moves) {
+  // By node id, so that the hoisted code comes out in the same order on every build.
+  std::vector<ExprId> moving;
+  for (const auto& [id, moves_with_k] : moves)
+    if (moves_with_k) moving.push_back(id);
+  std::sort(moving.begin(), moving.end());
+  for (ExprId id : moving) {
     const ir::Node& node = plan_.graph.node(id);
-    if (!moving || MemorySlot(id) || ir::IsLeaf(node.op)) continue;
+    if (MemorySlot(id) || ir::IsLeaf(node.op)) continue;
     for (int i = 0; i < ir::Arity(node.op); ++i)
       if (!moves.at(node.operands[i])) Emit(node.operands[i]);
   }

@@ -76,7 +76,7 @@ class ControlledOdeintAlgorithm final : public IntegrationBase {
           controlled_step_result::success) {
         if (!odeint_support::AllFinite(y_next_)) {
           t_ = t_before;
-          return NonFiniteSolution(Info(), t_before, y_next_, *component_, "reduce MaxTimeStep or tighten the tolerances");
+          return NonFiniteSolution(Info(), t_before, y_next_, *component_, odeint_support::kNonFiniteStateRemedy);
         }
         std::copy(y_next_.begin(), y_next_.end(), y.begin());
         if (lands_on_boundary) {

@@ -52,9 +52,7 @@ class DenseOdeintAlgorithm final : public IntegrationBase {
         if (report.internal_steps == odeint_support::kMaxStepsPerSync) return odeint_support::TooMuchWork(Info(), stepper_->current_time());
         const auto [step_start, step_end] = stepper_->do_step(*system_);
         ++report.internal_steps;
-        if (!odeint_support::AllFinite(stepper_->current_state())) {
-          return odeint_support::NonFiniteState(Info(), step_start);
-        }
+        if (!odeint_support::AllFinite(stepper_->current_state())) return NonFiniteState(step_start);
         if (odeint_support::StepUnderflow(step_end, step_end - step_start)) {
           return odeint_support::Underflow(Info(), step_start, step_end - step_start);
         }
@@ -75,6 +73,13 @@ class DenseOdeintAlgorithm final : public IntegrationBase {
   void InputsChanged() override { restart_ = true; }
 
  private:
+  // Names the first unknown that is no longer finite.
+  Status NonFiniteState(double step_start) const {
+    std::vector<double> state(component_->size());
+    Traits::CopyOut(stepper_->current_state(), state);
+    return NonFiniteSolution(Info(), step_start, state, *component_, odeint_support::kNonFiniteStateRemedy);
+  }
+
   std::optional<typename Traits::Stepper> stepper_;
   std::optional<typename Traits::System> system_;
   ModelInstance* component_ = nullptr;

@@ -74,10 +74,6 @@ Status Underflow(const AlgorithmInfo& info, double t, double dt) {
                  "otherwise " + StiffRemedy(info));
 }
 
-Status NonFiniteState(const AlgorithmInfo& info, double t) {
-  return Failure(info, t, "the solution became NaN or infinite", "reduce MaxTimeStep or tighten the tolerances");
-}
-
 Status FromOdeintError(const AlgorithmInfo& info, double t, const boost::numeric::odeint::odeint_error& error) {
   if (dynamic_cast<const boost::numeric::odeint::step_adjustment_error*>(&error) != nullptr) {
     return Failure(info, t, "error test failures (no acceptable step size found after 500 tries)", StiffRemedy(info));

@@ -24,6 +24,8 @@ struct ModelEvaluationError {
 // tolerances or the problem's stiffness make the algorithm crawl.
 constexpr std::size_t kMaxStepsPerSync = 100000;
 
+constexpr const char* kNonFiniteStateRemedy = "reduce MaxTimeStep or tighten the tolerances";
+
 // The first element of a contiguous vector (std or uBLAS), or null when it
 // has none: a component without states has empty vectors.
 template <typename Vector>
@@ -63,7 +65,6 @@ bool StepUnderflow(double t, double dt);
 Status CheckModelSupported(const AlgorithmInfo& info, const ModelInstance& component, double t0);
 Status TooMuchWork(const AlgorithmInfo& info, double t);
 Status Underflow(const AlgorithmInfo& info, double t, double dt);
-Status NonFiniteState(const AlgorithmInfo& info, double t);
 Status FromOdeintError(const AlgorithmInfo& info, double t, const boost::numeric::odeint::odeint_error& error);
 Status FromModelError(const AlgorithmInfo& info, const ModelEvaluationError& error, const ModelInstance& component);
 

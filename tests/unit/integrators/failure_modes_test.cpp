@@ -145,6 +145,25 @@ INSTANTIATE_TEST_SUITE_P(Algorithms, SundialsConvergenceFailures, Values("CvodeA
 
 // ---- a state that overflows although the derivatives are finite
 
+// A constant derivative makes every error estimate vanish, so each
+// algorithm's steps grow to MaxTimeStep = 1 and the first one overflows
+// runaway = 1e308 + 1e308; the failure names that unknown, not the calm one.
+// (Rosenbrock4's error estimate rejects that step instead, down to underflow.)
+class AdaptiveOverflow : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(AdaptiveOverflow, NamesTheUnknownThatOverflowed) {
+  RunSettings settings = Settings(1, 1);
+  const RunResult result = RunAlgorithm(GetParam(), OverflowingSecondStateModel(), settings);
+  const runtime::IntegrationFailure& failure = FailureOf(result);
+  EXPECT_EQ(failure.algorithm, GetParam());
+  EXPECT_EQ(failure.reason, "the solution became NaN or infinite in y[1] (runaway)");
+  EXPECT_LT(failure.time, 0.8);
+  EXPECT_THAT(failure.remedy, HasSubstr("MaxTimeStep"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Algorithms, AdaptiveOverflow,
+                         Values("BulirschStoer", "CashKarp", "DormandPrince", "Fehlberg78"), NameOf);
+
 // x' = 0.5 x with TimeStep 100 multiplies x by 1 + 50 = 51 per Euler step and
 // by 1 + 50 + 50^2/2 = 1301 per Heun step, with derivatives (0.5 x, and Heun's
 // 0.5 * 51 x) still finite: 51^180 = 10^307.4 but 51^181 = 10^309.1 overflows

@@ -1,5 +1,6 @@
 #include "tests/unit/integrators/test_models.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -233,6 +234,18 @@ int BlowUpRhs(double, const double* y, const double*, const double*, double* ydo
   ydot[0] = y[0] * y[0];
   return kModelOk;
 }
+int OverflowingSecondStateInit(double*, double* y, double*, double*, const unsigned char*) {
+  y[0] = 0, y[1] = 1e308;
+  return kModelOk;
+}
+int OverflowingSecondStateRhs(double, const double*, const double*, const double*, double* ydot, double*) {
+  ydot[0] = 0, ydot[1] = 1e308;
+  return kModelOk;
+}
+int ZeroJacobian(double, const double*, const double*, const double*, double* jac) {
+  std::fill(jac, jac + 4, 0.0);
+  return kModelOk;
+}
 int NanOnceInit(double*, double* y, double* yp, double*, const unsigned char*) {
   nan_once_evaluations = 0;
   y[0] = 1, yp[0] = -1;
@@ -437,6 +450,15 @@ CompiledModel BlowUpModel() {
   model.unknown_names = {"x"};
   model.initialize = FailingInit;
   model.ode_rhs = BlowUpRhs;
+  return model;
+}
+
+CompiledModel OverflowingSecondStateModel() {
+  CompiledModel model = OdeModel("OverflowingSecondState", 0, 2);
+  model.unknown_names = {"calm", "runaway"};
+  model.initialize = OverflowingSecondStateInit;
+  model.ode_rhs = OverflowingSecondStateRhs;
+  model.ode_jacobian = ZeroJacobian;
   return model;
 }
 
