@@ -159,6 +159,7 @@ TEST_P(AdaptiveOverflow, NamesTheUnknownThatOverflowed) {
   EXPECT_EQ(failure.reason, "the solution became NaN or infinite in y[1] (runaway)");
   EXPECT_LT(failure.time, 0.8);
   EXPECT_THAT(failure.remedy, HasSubstr("MaxTimeStep"));
+  ExpectFiniteState(result);
 }
 
 INSTANTIATE_TEST_SUITE_P(Algorithms, AdaptiveOverflow,
