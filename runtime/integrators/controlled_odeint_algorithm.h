@@ -62,6 +62,8 @@ class ControlledOdeintAlgorithm final : public IntegrationBase {
     return Status::Ok();
   }
 
+  double NextStepSize() const override { return dt_; }
+
  private:
   // One accepted step, retried with the controller's smaller sizes until accepted.
   Status TakeStep(double t_end) {

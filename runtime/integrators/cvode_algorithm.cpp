@@ -127,6 +127,11 @@ Status CvodeAlgorithm::Initialize(ModelInstance& component, double t0, const Pro
   return check.status();
 }
 
+double CvodeAlgorithm::NextStepSize() const {
+  realtype step = 0;
+  return memory_ && CVodeGetCurrentStep(memory_.get(), &step) == CV_SUCCESS ? step : 0;
+}
+
 Status CvodeAlgorithm::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
   report.internal_steps = 0;
   report.time_reached = t_;

@@ -25,6 +25,7 @@ class CvodeAlgorithm final : public IntegrationBase {
   Status Initialize(ModelInstance& component, double t0, const Properties& properties,
                     const StepLimits& limits) override;
   Status Advance(double t_end, bool may_stop_early, AdvanceReport& report) override;
+  double NextStepSize() const override;
 
  private:
   struct MemoryDeleter {

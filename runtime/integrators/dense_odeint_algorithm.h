@@ -70,6 +70,12 @@ class DenseOdeintAlgorithm final : public IntegrationBase {
     return Status::Ok();
   }
 
+  // A step already taken beyond t_ ends the next sync step where it ends.
+  double NextStepSize() const override {
+    if (!stepper_) return 0;
+    return stepper_->current_time() > t_ ? stepper_->current_time() - t_ : stepper_->current_time_step();
+  }
+
   void InputsChanged() override { restart_ = true; }
 
  private:

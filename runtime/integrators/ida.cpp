@@ -75,6 +75,7 @@ class Ida final : public IntegrationBase {
   Status Initialize(ModelInstance& component, double t0, const Properties& properties,
                     const StepLimits& limits) override;
   Status Advance(double t_end, bool may_stop_early, AdvanceReport& report) override;
+  double NextStepSize() const override;
 
  private:
   struct MemoryDeleter {
@@ -214,6 +215,11 @@ void Ida::CopyOut() {
   const double* yp = N_VGetArrayPointer(yp_.get());
   std::copy(y, y + component.size(), component.y.begin());
   std::copy(yp, yp + component.size(), component.yp.begin());
+}
+
+double Ida::NextStepSize() const {
+  realtype step = 0;
+  return memory_ && IDAGetCurrentStep(memory_.get(), &step) == IDA_SUCCESS ? step : 0;
 }
 
 Status Ida::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {

@@ -75,6 +75,10 @@ class IntegrationBase {
   // may stop at the end of its own step before `t_end`; report.time_reached
   // says where.
   virtual Status Advance(double t_end, bool may_stop_early, AdvanceReport& report) = 0;
+  // The size of the step an adaptive algorithm would take next, or 0 when it
+  // has none yet or follows the TimeStep grid. With AdaptiveTimeStep the
+  // component that would take the shortest step leads each sync step.
+  virtual double NextStepSize() const { return 0; }
 
   // Inputs were changed from outside between sync steps; an algorithm with
   // internal state decides whether its history is still valid.

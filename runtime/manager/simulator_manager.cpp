@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <ctime>
 
 #include "runtime/manager/realtime_pacer.h"
@@ -167,14 +168,28 @@ bool SimulatorManager::InitializeIntegrators(RunOutcome& outcome) {
   return true;
 }
 
+// The component whose next step is shortest, so that a stretched sync step
+// samples no component's inputs more coarsely than its own steps.
+std::size_t SimulatorManager::ShortestStepper() const {
+  std::size_t shortest = 0;
+  double shortest_step = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    const double step = components_[i]->integrator->NextStepSize();
+    if (step > 0 && step < shortest_step) shortest = i, shortest_step = step;
+  }
+  return shortest;
+}
+
 bool SimulatorManager::AdvanceAll(double t, double target, bool may_stop_early, double& reached,
                                   RunOutcome& outcome) {
+  // A stretched sync step ends where its leader's step ends; the others follow it there.
+  const std::size_t leader = may_stop_early ? ShortestStepper() : 0;
   double sync_end = target;
-  for (std::size_t i = 0; i < components_.size(); ++i) {
+  for (std::size_t n = 0; n < components_.size(); ++n) {
+    const std::size_t i = n == 0 ? leader : (n - 1 < leader ? n - 1 : n);
     Component& component = *components_[i];
     AdvanceReport report;
-    // The first component chooses where a stretched sync step ends; the others follow it there.
-    const bool early = may_stop_early && i == 0;
+    const bool early = may_stop_early && n == 0;
     Status status = component.integrator->Advance(sync_end, early, report);
     component.statistics.steps += report.internal_steps;
     component.statistics.failures += report.rejected_steps;

@@ -95,6 +95,7 @@ class SimulatorManager {
   void BuildLayout();
   bool StretchesSyncSteps() const;
   bool InitializeIntegrators(RunOutcome& outcome);
+  std::size_t ShortestStepper() const;
   bool AdvanceAll(double t, double target, bool may_stop_early, double& reached, RunOutcome& outcome);
   bool UpdateOutputs(double t, bool for_row, RunOutcome& outcome);
   void Exchange();

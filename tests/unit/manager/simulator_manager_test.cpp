@@ -4,6 +4,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/unit/manager/hand_models.h"
 
@@ -12,21 +15,24 @@ namespace {
 
 using Source = ResultColumn::Source;
 
-// An error-controlled stand-in: explicit Euler in internal steps of at most
-// 0.004 s. Asked to stop early, it stops after one such step. It logs each call.
+// Error-controlled stand-ins: explicit Euler in internal steps of at most
+// kStepMicroseconds. Asked to stop early, one stops after one such step. Each
+// logs its calls.
 struct AdvanceCall {
+  const char* algorithm;
   double t_end;
   bool may_stop_early;
 };
 std::vector<AdvanceCall> g_advance_log;
 StepLimits g_limits_seen;
 
+template <int kStepMicroseconds>
 class LoggingStretcher final : public IntegrationBase {
  public:
   static const AlgorithmInfo& StaticInfo() {
     static const AlgorithmInfo info = [] {
       AlgorithmInfo i;
-      i.name = "LoggingStretcher";
+      i.name = "Stretcher" + std::to_string(kStepMicroseconds);
       i.library = "test";
       i.error_estimation = true;
       return i;
@@ -41,7 +47,7 @@ class LoggingStretcher final : public IntegrationBase {
     return Status::Ok();
   }
   Status Advance(double t_end, bool may_stop_early, AdvanceReport& report) override {
-    g_advance_log.push_back({t_end, may_stop_early});
+    g_advance_log.push_back({StaticInfo().name.c_str(), t_end, may_stop_early});
     report.internal_steps = 0;
     std::vector<double> ydot(component_->size());
     while (t_ < t_end) {
@@ -55,14 +61,16 @@ class LoggingStretcher final : public IntegrationBase {
     report.time_reached = t_;
     return Status::Ok();
   }
+  double NextStepSize() const override { return kStep; }
 
  private:
-  static constexpr double kStep = 0.004;
+  static constexpr double kStep = kStepMicroseconds * 1e-6;
   ModelInstance* component_ = nullptr;
   double t_ = 0;
 };
 
-const AlgorithmRegistrar<LoggingStretcher> kRegisterStretcher{LoggingStretcher::StaticInfo()};
+const AlgorithmRegistrar<LoggingStretcher<4000>> kRegisterStretcher4000{LoggingStretcher<4000>::StaticInfo()};
+const AlgorithmRegistrar<LoggingStretcher<3000>> kRegisterStretcher3000{LoggingStretcher<3000>::StaticInfo()};
 
 struct RunResult {
   RowRecorder rows;
@@ -119,7 +127,7 @@ TEST(SimulatorManager, OutputStepPicksEveryThirdTimeStep) {
 
 TEST(SimulatorManager, LastSyncStepIsShortened) {
   g_advance_log.clear();
-  Simulate(Timing(0.001, 100, 0.0255), {Component("", Ramp(), "LoggingStretcher")});
+  Simulate(Timing(0.001, 100, 0.0255), {Component("", Ramp(), "Stretcher4000")});
   ASSERT_EQ(g_advance_log.size(), 26u);
   EXPECT_DOUBLE_EQ(g_advance_log[24].t_end, 0.025);
   EXPECT_EQ(g_advance_log[25].t_end, 0.0255);
@@ -186,7 +194,7 @@ TEST(SimulatorManager, AdaptiveTimeStepStretchesSyncStepsUpToTheCycle) {
   g_advance_log.clear();
   ManagerSettings settings = Timing(0.001, 100, 0.05);
   settings.adaptive_time_step = true;
-  const RunResult run = Simulate(settings, {Component("", Ramp(), "LoggingStretcher")});
+  const RunResult run = Simulate(settings, {Component("", Ramp(), "Stretcher4000")});
   // Steps of 0.004 toward each cycle end: 0.004, 0.008, 0.01 in every cycle.
   EXPECT_EQ(run.statistics.sync_steps, 15u);
   EXPECT_DOUBLE_EQ(g_limits_seen.manager_max_step, 0.01);
@@ -197,6 +205,29 @@ TEST(SimulatorManager, AdaptiveTimeStepStretchesSyncStepsUpToTheCycle) {
   ASSERT_EQ(times.size(), 6u);  // rows stay on the output grid
   EXPECT_DOUBLE_EQ(times[3], 0.03);
   for (const std::vector<double>& row : run.rows.rows) EXPECT_NEAR(row[1], row[0], 1e-15);
+}
+
+// Steps of 0.003 lead, in either order: 0.003, 0.006, 0.009 and 0.01 in every
+// cycle, and the component with 0.004 steps follows to those ends.
+TEST(SimulatorManager, AdaptiveTimeStepFollowsTheComponentWithTheShortestStep) {
+  ManagerSettings settings = Timing(0.001, 100, 0.05);
+  settings.adaptive_time_step = true;
+  for (const bool fine_first : {false, true}) {
+    g_advance_log.clear();
+    std::vector<ComponentSetup> components{Component("coarse", Ramp(), "Stretcher4000"),
+                                           Component("fine", Ramp(), "Stretcher3000")};
+    if (fine_first) std::swap(components[0], components[1]);
+    const RunResult run = Simulate(settings, std::move(components));
+    EXPECT_EQ(run.statistics.sync_steps, 20u) << "fine first: " << fine_first;
+    ASSERT_GE(g_advance_log.size(), 4u);
+    EXPECT_STREQ(g_advance_log[0].algorithm, "Stretcher3000");
+    EXPECT_TRUE(g_advance_log[0].may_stop_early);
+    EXPECT_STREQ(g_advance_log[1].algorithm, "Stretcher4000");
+    EXPECT_DOUBLE_EQ(g_advance_log[1].t_end, 0.003);
+    EXPECT_FALSE(g_advance_log[1].may_stop_early);
+    EXPECT_DOUBLE_EQ(g_advance_log[3].t_end, 0.006);
+    ASSERT_EQ(Column(run, 0).size(), 6u);  // rows stay on the output grid
+  }
 }
 
 TEST(SimulatorManager, AdaptiveTimeStepKeepsTimeStepForFixedStepAlgorithms) {
