@@ -105,6 +105,9 @@ Status CvodeAlgorithm::Initialize(ModelInstance& component, double t0, const Pro
   record_.component = &component;
   t_ = t0;
   max_num_steps_ = properties.max_num_steps;
+  // SUNDIALS has no zero-length systems; for a component of outputs only, time alone moves on.
+  stateless_ = component.size() == 0;
+  if (stateless_) return Status::Ok();
 
   SetupCheck check(Info(), t0, CVodeGetReturnFlagName);
   context_ = CreateContext(check);
@@ -134,7 +137,9 @@ double CvodeAlgorithm::NextStepSize() const {
 
 Status CvodeAlgorithm::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
   report.internal_steps = 0;
+  if (stateless_) t_ = std::max(t_, t_end);
   report.time_reached = t_;
+  if (stateless_) return Status::Ok();
   if (!memory_) return Failure(Info(), t_, "Advance was called without a successful Initialize", "");
   if (!(t_end > t_)) return Status::Ok();
   void* cvode = memory_.get();

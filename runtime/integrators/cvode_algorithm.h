@@ -48,6 +48,7 @@ class CvodeAlgorithm final : public IntegrationBase {
   int method_max_order_;
   long max_num_steps_ = 0;
   double t_ = 0;
+  bool stateless_ = false;
   sundials_support::CallbackRecord record_;
   // Declared so that CVODE's memory is freed first and the context last.
   sundials_support::Context context_;

@@ -99,6 +99,7 @@ class Ida final : public IntegrationBase {
 
   long max_num_steps_ = 0;
   double t_ = 0;
+  bool stateless_ = false;
   CallbackRecord record_;
   // Declared so that IDA's memory is freed first and the context last.
   Context context_;
@@ -166,6 +167,9 @@ Status Ida::Initialize(ModelInstance& component, double t0, const Properties& pr
   record_.component = &component;
   t_ = t0;
   max_num_steps_ = properties.max_num_steps;
+  // SUNDIALS has no zero-length systems; for a component of outputs only, time alone moves on.
+  stateless_ = component.size() == 0;
+  if (stateless_) return Status::Ok();
 
   SetupCheck check(Info(), t0, IDAGetReturnFlagName);
   context_ = CreateContext(check);
@@ -224,7 +228,9 @@ double Ida::NextStepSize() const {
 
 Status Ida::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
   report.internal_steps = 0;
+  if (stateless_) t_ = std::max(t_, t_end);
   report.time_reached = t_;
+  if (stateless_) return Status::Ok();
   if (!memory_) return Failure(Info(), t_, "Advance was called without a successful Initialize", "");
   if (!(t_end > t_)) return Status::Ok();
   void* ida = memory_.get();

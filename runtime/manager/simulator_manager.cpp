@@ -169,13 +169,20 @@ bool SimulatorManager::InitializeIntegrators(RunOutcome& outcome) {
 }
 
 // The component whose next step is shortest, so that a stretched sync step
-// samples no component's inputs more coarsely than its own steps.
+// samples no component's inputs more coarsely than its own steps. A
+// component without unknowns controls no error and leads only when all are so.
 std::size_t SimulatorManager::ShortestStepper() const {
   std::size_t shortest = 0;
+  bool has_unknowns = false;
   double shortest_step = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < components_.size(); ++i) {
+    if (components_[i]->instance->size() == 0) continue;
     const double step = components_[i]->integrator->NextStepSize();
-    if (step > 0 && step < shortest_step) shortest = i, shortest_step = step;
+    if (!has_unknowns || (step > 0 && step < shortest_step)) {
+      shortest = i;
+      shortest_step = step > 0 ? step : shortest_step;
+    }
+    has_unknowns = true;
   }
   return shortest;
 }

@@ -234,6 +234,11 @@ int BlowUpRhs(double, const double* y, const double*, const double*, double* ydo
   ydot[0] = y[0] * y[0];
   return kModelOk;
 }
+int NothingToInitialize(double*, double*, double*, double*, const unsigned char*) { return kModelOk; }
+int NoDerivatives(double, const double*, const double*, const double*, double*, double*) { return kModelOk; }
+int NoResiduals(double, const double*, const double*, const double*, const double*, double*, double*) {
+  return kModelOk;
+}
 int OverflowingSecondStateInit(double*, double* y, double*, double*, const unsigned char*) {
   y[0] = 0, y[1] = 1e308;
   return kModelOk;
@@ -452,6 +457,15 @@ CompiledModel BlowUpModel() {
   model.ode_rhs = BlowUpRhs;
   return model;
 }
+
+CompiledModel OutputsOnlyModel() {
+  CompiledModel model = OdeModel("OutputsOnly", 0, 0);
+  model.initialize = NothingToInitialize;
+  model.ode_rhs = NoDerivatives;
+  return model;
+}
+
+CompiledModel OutputsOnlyDaeModel() { return DaeModel("OutputsOnlyDae", {}, NothingToInitialize, NoResiduals); }
 
 CompiledModel OverflowingSecondStateModel() {
   CompiledModel model = OdeModel("OverflowingSecondState", 0, 2);

@@ -32,6 +32,9 @@ runtime::CompiledModel WrongJacobianModel();
 runtime::CompiledModel UnsolvableAlgebraicModel();
 // x' = x^2, x(0) = 1: x = 1 / (1 - t) blows up at t = 1.
 runtime::CompiledModel BlowUpModel();
+// No unknowns at all, only outputs, as a signal source has (ODE and residual form).
+runtime::CompiledModel OutputsOnlyModel();
+runtime::CompiledModel OutputsOnlyDaeModel();
 // calm' = 0 and runaway' = 1e308 from calm = 0, runaway = 1e308: finite
 // derivatives, exact steps, and a state that overflows before t = 0.8.
 runtime::CompiledModel OverflowingSecondStateModel();

@@ -48,6 +48,8 @@ int SlowRampRhs(double t, const double* y, const double* p, const double* u, dou
   return RampRhs(t, y, p, u, ydot, out);
 }
 
+int NoDerivatives(double, const double*, const double*, const double*, double*, double*) { return kModelOk; }
+
 std::shared_ptr<CompiledModel> Ode(std::string name, std::vector<std::string> states, OdeRhsFn rhs) {
   auto model = std::make_shared<CompiledModel>();
   model->name = std::move(name);
@@ -80,6 +82,8 @@ std::shared_ptr<const CompiledModel> Decay() {
   model->initialize = DecayInitialize;
   return model;
 }
+
+std::shared_ptr<const CompiledModel> Stateless() { return Ode("Stateless", {}, NoDerivatives); }
 
 std::shared_ptr<const CompiledModel> BlowUp() {
   auto model = Ode("BlowUp", {"x"}, BlowUpRhs);

@@ -17,6 +17,8 @@ std::shared_ptr<const CompiledModel> Ramp();
 std::shared_ptr<const CompiledModel> Integrator();
 // x.ddt = -k*x, parameter k = 1, x(0) = x0 (parameter, default 2): start value from a parameter.
 std::shared_ptr<const CompiledModel> Decay();
+// No unknowns and no equations, as a component that only holds parameters.
+std::shared_ptr<const CompiledModel> Stateless();
 // x.ddt = x^2, x(0) = 1: blows up at t = 1.
 std::shared_ptr<const CompiledModel> BlowUp();
 // x.ddt = 1 and each evaluation sleeps `SlowRampDelay` microseconds.

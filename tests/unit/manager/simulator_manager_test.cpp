@@ -230,6 +230,19 @@ TEST(SimulatorManager, AdaptiveTimeStepFollowsTheComponentWithTheShortestStep) {
   }
 }
 
+// A component without unknowns has no error to control, so it never leads,
+// however short its algorithm's steps: the Ramp's 0.004 steps do (15 sync steps).
+TEST(SimulatorManager, AdaptiveTimeStepIsNotLedByAComponentWithoutUnknowns) {
+  ManagerSettings settings = Timing(0.001, 100, 0.05);
+  settings.adaptive_time_step = true;
+  g_advance_log.clear();
+  const RunResult run = Simulate(settings, {Component("source", Stateless(), "Stretcher3000"),
+                                            Component("ramp", Ramp(), "Stretcher4000")});
+  EXPECT_EQ(run.statistics.sync_steps, 15u);
+  ASSERT_FALSE(g_advance_log.empty());
+  EXPECT_STREQ(g_advance_log[0].algorithm, "Stretcher4000");
+}
+
 TEST(SimulatorManager, AdaptiveTimeStepKeepsTimeStepForFixedStepAlgorithms) {
   ManagerSettings settings = Timing(0.001, 100, 0.05);
   settings.adaptive_time_step = true;
