@@ -136,25 +136,17 @@ double CvodeAlgorithm::NextStepSize() const {
 }
 
 Status CvodeAlgorithm::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
-  report.internal_steps = 0;
-  if (stateless_) t_ = std::max(t_, t_end);
-  report.time_reached = t_;
-  if (stateless_) return Status::Ok();
-  if (!memory_) return Failure(Info(), t_, "Advance was called without a successful Initialize", "");
-  if (!(t_end > t_)) return Status::Ok();
+  if (auto done = AdvanceWithoutSolver(Info(), stateless_, memory_ != nullptr, t_, t_end, report)) return *done;
   void* cvode = memory_.get();
   SetupCheck check(Info(), t_, CVodeGetReturnFlagName);
-  long steps_before = 0;
-  check(CVodeGetNumSteps(cvode, &steps_before), "CVodeGetNumSteps");
   check(CVodeSetStopTime(cvode, t_end), "CVodeSetStopTime");
   if (!check.ok()) return check.status();
 
   record_.model_status = kModelOk;
   realtype t_reached = t_;
-  const int flag = CVode(cvode, t_end, y_.get(), &t_reached, may_stop_early ? CV_ONE_STEP : CV_NORMAL);
-  long steps_after = steps_before;
-  check(CVodeGetNumSteps(cvode, &steps_after), "CVodeGetNumSteps");
-  report.internal_steps = static_cast<std::size_t>(steps_after - steps_before);
+  const int flag = CountingSteps(CVodeGetNumSteps, cvode, "CVodeGetNumSteps", check, report, [&] {
+    return CVode(cvode, t_end, y_.get(), &t_reached, may_stop_early ? CV_ONE_STEP : CV_NORMAL);
+  });
   const double* solution = N_VGetArrayPointer(y_.get());
   std::copy(solution, solution + record_.component->size(), record_.component->y.begin());
   t_ = flag == CV_TSTOP_RETURN ? t_end : t_reached;

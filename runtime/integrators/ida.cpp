@@ -227,25 +227,17 @@ double Ida::NextStepSize() const {
 }
 
 Status Ida::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
-  report.internal_steps = 0;
-  if (stateless_) t_ = std::max(t_, t_end);
-  report.time_reached = t_;
-  if (stateless_) return Status::Ok();
-  if (!memory_) return Failure(Info(), t_, "Advance was called without a successful Initialize", "");
-  if (!(t_end > t_)) return Status::Ok();
+  if (auto done = AdvanceWithoutSolver(Info(), stateless_, memory_ != nullptr, t_, t_end, report)) return *done;
   void* ida = memory_.get();
   SetupCheck check(Info(), t_, IDAGetReturnFlagName);
-  long steps_before = 0;
-  check(IDAGetNumSteps(ida, &steps_before), "IDAGetNumSteps");
   check(IDASetStopTime(ida, t_end), "IDASetStopTime");
   if (!check.ok()) return check.status();
 
   record_.model_status = kModelOk;
   realtype t_reached = t_;
-  const int flag = IDASolve(ida, t_end, &t_reached, y_.get(), yp_.get(), may_stop_early ? IDA_ONE_STEP : IDA_NORMAL);
-  long steps_after = steps_before;
-  check(IDAGetNumSteps(ida, &steps_after), "IDAGetNumSteps");
-  report.internal_steps = static_cast<std::size_t>(steps_after - steps_before);
+  const int flag = CountingSteps(IDAGetNumSteps, ida, "IDAGetNumSteps", check, report, [&] {
+    return IDASolve(ida, t_end, &t_reached, y_.get(), yp_.get(), may_stop_early ? IDA_ONE_STEP : IDA_NORMAL);
+  });
   CopyOut();
   t_ = flag == IDA_TSTOP_RETURN ? t_end : t_reached;
   report.time_reached = t_;

@@ -12,6 +12,7 @@
 #include <sundials/sundials_types.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -149,5 +150,27 @@ struct MethodRemedies {
 // with the solver's last message.
 Status SolveFailureStatus(const AlgorithmInfo& info, double t, SolveFailure kind, const std::string& flag_name,
                           const CallbackRecord& record, long max_num_steps, const MethodRemedies& remedies);
+
+// The part of Advance that calls no solver. A component without unknowns
+// moves its time on (SUNDIALS has no zero-length systems), a call before a
+// successful Initialize fails, and a call for a time already reached does
+// nothing; each returns its status. Otherwise nothing is returned and the
+// solver must step.
+std::optional<Status> AdvanceWithoutSolver(const AlgorithmInfo& info, bool stateless, bool initialized, double& t,
+                                           double t_end, AdvanceReport& report);
+
+// Runs `solve`, which returns the solver's flag, and counts in `report` the
+// internal steps it took, from `get_num_steps` (CVodeGetNumSteps or IDA's).
+template <typename Solve>
+int CountingSteps(int (*get_num_steps)(void*, long int*), void* memory, const char* name, SetupCheck& check,
+                  AdvanceReport& report, Solve solve) {
+  long int before = 0;
+  check(get_num_steps(memory, &before), name);
+  const int flag = solve();
+  long int after = before;
+  check(get_num_steps(memory, &after), name);
+  report.internal_steps = static_cast<std::size_t>(after - before);
+  return flag;
+}
 
 }  // namespace cdpm::runtime::sundials_support
