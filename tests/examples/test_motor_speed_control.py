@@ -4,7 +4,9 @@ Checks: the application checks without errors or warnings; the result grid follo
 states by hand before and after the load step (speed at the setpoint,
 current (T_load + b w)/kt, voltage R i + ke w); that a longer TimeStep,
 i.e. a longer hold of the routed signals, costs damping (more overshoot)
-while leaving the steady state unchanged.
+while leaving the steady state unchanged; and that the adaptive algorithms,
+whose Step sources have no unknowns, reach the same steady states, also when
+AdaptiveTimeStep lets the components with unknowns stretch the sync step.
 """
 from cdpm_harness import main
 
@@ -39,6 +41,14 @@ def body(test):
     fine_peak, coarse_peak = max(fine.column("motor.speed")), max(coarse.column("motor.speed"))
     test.expect("longer signal hold overshoots more", coarse_peak > fine_peak + 5,
                 f"peak {coarse_peak} with 2 ms, {fine_peak} with 0.5 ms")
+
+    for options in (["--solver", "CvodeBDF"], ["--solver", "Rosenbrock4", "--adaptive"],
+                    ["--solver", "CvodeBDF", "--adaptive"]):
+        label = " ".join(options)
+        adaptive = test.run(example, *options)
+        test.expect_grid(adaptive, 1.0, 0.01)
+        expect_steady(test, adaptive, 0.45, 0.0, label)
+        expect_steady(test, adaptive, 1.0, T_LOAD, label)
 
 
 main("motor speed control application", body)
