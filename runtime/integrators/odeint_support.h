@@ -24,6 +24,7 @@ struct ModelEvaluationError {
 // tolerances or the problem's stiffness make the algorithm crawl.
 constexpr std::size_t kMaxStepsPerSync = 100000;
 
+// The remedy when a step's result is NaN or infinite although the model's values were finite.
 constexpr const char* kNonFiniteStateRemedy = "reduce MaxTimeStep or tighten the tolerances";
 
 // The first element of a contiguous vector (std or uBLAS), or null when it
