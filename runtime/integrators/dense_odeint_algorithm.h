@@ -42,9 +42,12 @@ class DenseOdeintAlgorithm final : public IntegrationBase {
   Status Advance(double t_end, bool may_stop_early, AdvanceReport& report) override {
     report.internal_steps = 0;
     // Rosenbrock4's error norm of an empty state is not a number: with no unknowns, time alone moves on.
-    if (component_->size() == 0) t_ = std::max(t_, t_end);
+    if (component_->size() == 0) {
+      t_ = std::max(t_, t_end);
+      report.time_reached = t_;
+      return Status::Ok();
+    }
     report.time_reached = t_;
-    if (component_->size() == 0) return Status::Ok();
     try {
       if (restart_) {
         stepper_->initialize(Traits::ToState(component_->y), t_, stepper_->current_time_step());

@@ -170,9 +170,12 @@ Status SolveFailureStatus(const AlgorithmInfo& info, double t, SolveFailure kind
 std::optional<Status> AdvanceWithoutSolver(const AlgorithmInfo& info, bool stateless, bool initialized, double& t,
                                            double t_end, AdvanceReport& report) {
   report.internal_steps = 0;
-  if (stateless) t = std::max(t, t_end);
+  if (stateless) {
+    t = std::max(t, t_end);
+    report.time_reached = t;
+    return Status::Ok();
+  }
   report.time_reached = t;
-  if (stateless) return Status::Ok();
   if (!initialized) return Failure(info, t, "Advance was called without a successful Initialize", "");
   if (!(t_end > t)) return Status::Ok();
   return std::nullopt;

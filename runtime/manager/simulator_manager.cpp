@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
+#include <optional>
 #include <ctime>
 
 #include "runtime/manager/realtime_pacer.h"
@@ -172,19 +172,18 @@ bool SimulatorManager::InitializeIntegrators(RunOutcome& outcome) {
 // samples no component's inputs more coarsely than its own steps. A
 // component without unknowns controls no error and leads only when all are so.
 std::size_t SimulatorManager::ShortestStepper() const {
-  std::size_t shortest = 0;
-  bool has_unknowns = false;
-  double shortest_step = std::numeric_limits<double>::infinity();
+  std::optional<std::size_t> leader;
+  double leader_step = 0;  // 0: not known
   for (std::size_t i = 0; i < components_.size(); ++i) {
     if (components_[i]->instance->size() == 0) continue;
     const double step = components_[i]->integrator->NextStepSize();
-    if (!has_unknowns || (step > 0 && step < shortest_step)) {
-      shortest = i;
-      shortest_step = step > 0 ? step : shortest_step;
+    const bool shorter = step > 0 && (leader_step == 0 || step < leader_step);
+    if (!leader || shorter) {
+      leader = i;
+      leader_step = step;
     }
-    has_unknowns = true;
   }
-  return shortest;
+  return leader.value_or(0);
 }
 
 bool SimulatorManager::AdvanceAll(double t, double target, bool may_stop_early, double& reached,
@@ -193,7 +192,8 @@ bool SimulatorManager::AdvanceAll(double t, double target, bool may_stop_early, 
   const std::size_t leader = may_stop_early ? ShortestStepper() : 0;
   double sync_end = target;
   for (std::size_t n = 0; n < components_.size(); ++n) {
-    const std::size_t i = n == 0 ? leader : (n - 1 < leader ? n - 1 : n);
+    // The leader first, then the others in declaration order.
+    const std::size_t i = n == 0 ? leader : n - (n <= leader ? 1 : 0);
     Component& component = *components_[i];
     AdvanceReport report;
     const bool early = may_stop_early && n == 0;

@@ -247,8 +247,8 @@ int OverflowingSecondStateRhs(double, const double*, const double*, const double
   ydot[0] = 0, ydot[1] = 1e308;
   return kModelOk;
 }
-int ZeroJacobian(double, const double*, const double*, const double*, double* jac) {
-  std::fill(jac, jac + 4, 0.0);
+int OverflowingSecondStateJacobian(double, const double*, const double*, const double*, double* jac) {
+  std::fill(jac, jac + 4, 0.0);  // 2 x 2: neither derivative depends on the state
   return kModelOk;
 }
 int NanOnceInit(double*, double* y, double* yp, double*, const unsigned char*) {
@@ -472,7 +472,7 @@ CompiledModel OverflowingSecondStateModel() {
   model.unknown_names = {"calm", "runaway"};
   model.initialize = OverflowingSecondStateInit;
   model.ode_rhs = OverflowingSecondStateRhs;
-  model.ode_jacobian = ZeroJacobian;
+  model.ode_jacobian = OverflowingSecondStateJacobian;
   return model;
 }
 
