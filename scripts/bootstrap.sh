@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs cdpm's Debian 12 dependencies and configures and builds the project.
 # Usage: scripts/bootstrap.sh [build-dir] [extra cmake args...]
+# CDPM_BUILD_TARGETS (space-separated) builds only those targets; the default
+# is everything: the program, the tests and the benchmarks.
 set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -31,4 +33,6 @@ if [ "${#missing[@]}" -gt 0 ]; then
 fi
 
 cmake -S "$repo_root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@"
-cmake --build "$build_dir" -j "${CDPM_JOBS:-2}"
+targets=()
+for target in ${CDPM_BUILD_TARGETS:-}; do targets+=(--target "$target"); done
+cmake --build "$build_dir" -j "${CDPM_JOBS:-2}" "${targets[@]}"

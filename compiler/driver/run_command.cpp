@@ -80,15 +80,37 @@ std::string JoinQuoted(const std::vector<std::string>& names) {
   return list;
 }
 
-std::optional<double> ParseNumber(const std::string& text) {
+// A decimal number as the language writes one, with an optional sign: "+1",
+// "-2.5e3". A value below the smallest double reads as 0 or a subnormal, as a
+// literal does; one beyond the largest is refused.
+std::optional<double> ParseNumber(const std::string& text, std::string& problem) {
+  const bool signed_plus = !text.empty() && text.front() == '+';
+  const std::string_view digits = std::string_view(text).substr(signed_plus ? 1 : 0);
   double value = 0;
-  const char* end = text.data() + text.size();
-  const std::from_chars_result parsed = std::from_chars(text.data(), end, value);
-  if (parsed.ec != std::errc() || parsed.ptr != end || !std::isfinite(value)) return std::nullopt;
+  const char* end = digits.data() + digits.size();
+  const std::from_chars_result parsed = std::from_chars(digits.data(), end, value, std::chars_format::general);
+  const bool malformed = digits.empty() || digits.front() == '+' || parsed.ptr != end ||
+                         (parsed.ec != std::errc() && parsed.ec != std::errc::result_out_of_range);
+  if (malformed) {
+    problem = "is not a number";
+    return std::nullopt;
+  }
+  if (parsed.ec == std::errc::result_out_of_range) {
+    value = std::strtod(std::string(digits).c_str(), nullptr);
+    if (std::isinf(value)) {
+      problem = "is too large for a double";
+      return std::nullopt;
+    }
+  }
+  if (!std::isfinite(value)) {
+    problem = "is not a finite number";
+    return std::nullopt;
+  }
   return value;
 }
 
 // "NAME=VALUE" split and the value parsed; what went wrong otherwise.
+// `true` and `false` stand for 1 and 0, as in an application's settings.
 std::optional<UsageError> SplitAssignment(const std::string& option, const std::string& text, std::string& name,
                                           double& value) {
   const std::size_t equals = text.find('=');
@@ -96,11 +118,16 @@ std::optional<UsageError> SplitAssignment(const std::string& option, const std::
     return UsageError{option + " expects NAME=VALUE, not " + Quoted(text)};
   }
   name = text.substr(0, equals);
-  std::string value_text = text.substr(equals + 1);
-  if (value_text == "true") value_text = "1";
-  if (value_text == "false") value_text = "0";
-  const std::optional<double> number = ParseNumber(value_text);
-  if (!number) return UsageError{option + " " + Quoted(text) + ": " + Quoted(text.substr(equals + 1)) + " is not a finite number"};
+  const std::string written = text.substr(equals + 1);
+  const std::string value_text = written == "true" ? "1" : written == "false" ? "0" : written;
+  std::string problem;
+  const std::optional<double> number = ParseNumber(value_text, problem);
+  if (!number) {
+    if (option == "--set" && runtime::FindProperty(name) == runtime::PropertyId::StabilityLimitDetection) {
+      return UsageError{"--set " + Quoted(text) + ": " + name + " must be true or false, not " + Quoted(written)};
+    }
+    return UsageError{option + " " + Quoted(text) + ": " + Quoted(written) + " " + problem};
+  }
   value = *number;
   return std::nullopt;
 }
@@ -336,16 +363,22 @@ std::optional<UsageError> ApplyPropertyOptions(const RunOptions& options, Algori
 // ---- Values set before the run -------------------------------------------------
 
 // Where NAME lives in a compiled model: a parameter, a state or algebraic's
-// start value, or an input's default.
-std::optional<runtime::ValueOverride> FindSettable(const runtime::CompiledModel& model, const std::string& name) {
+// start value, or an input's default. An array's name without an index
+// stands for every element, as in a component's override.
+std::vector<runtime::ValueOverride> FindSettable(const runtime::CompiledModel& model, const std::string& name) {
   using Slot = runtime::ValueOverride::Slot;
+  const std::string element_prefix = name + "[";
+  std::vector<runtime::ValueOverride> slots;
   for (const auto& [names, slot] : {std::pair{&model.parameter_names, Slot::Parameter},
                                     std::pair{&model.unknown_names, Slot::Unknown},
                                     std::pair{&model.input_names, Slot::Input}}) {
-    auto found = std::find(names->begin(), names->end(), name);
-    if (found != names->end()) return runtime::ValueOverride{slot, static_cast<std::size_t>(found - names->begin()), 0};
+    for (std::size_t index = 0; index < names->size(); ++index) {
+      const std::string& candidate = (*names)[index];
+      if (candidate == name) return {runtime::ValueOverride{slot, index, 0}};
+      if (candidate.compare(0, element_prefix.size(), element_prefix) == 0) slots.push_back({slot, index, 0});
+    }
   }
-  return std::nullopt;
+  return slots;
 }
 
 std::vector<std::string> SettableNames(const runtime::CompiledModel& model, const std::string& prefix) {
@@ -380,15 +413,18 @@ std::optional<UsageError> ApplyParamOptions(const RunOptions& options, const Run
     } else {
       owner = &setups.front();
     }
-    std::optional<runtime::ValueOverride> slot = owner ? FindSettable(*owner->model, member) : std::nullopt;
-    if (!slot) {
+    std::vector<runtime::ValueOverride> slots;
+    if (owner != nullptr) slots = FindSettable(*owner->model, member);
+    if (slots.empty()) {
       const std::string hint = target.application != nullptr && name.find('.') == std::string::npos
                                    ? "; inside an application write COMPONENT.NAME"
                                    : sema::SuggestionSuffix(name, all_names);
       return UsageError{"--param: no parameter, start value or input named " + Quoted(name) + hint};
     }
-    slot->value = value;
-    owner->overrides.push_back(*slot);
+    for (runtime::ValueOverride& slot : slots) {
+      slot.value = value;
+      owner->overrides.push_back(slot);
+    }
   }
   return std::nullopt;
 }
@@ -464,10 +500,12 @@ std::optional<UsageError> ComponentSetups(const RunTarget& target, const std::ve
     setup.model = compiled[i].model;
     setup.algorithm = choice.info->name;
     for (const ir::Override& value : target.components[i].overrides) {
-      std::optional<runtime::ValueOverride> slot = FindSettable(model, value.target);
-      if (!slot) return UsageError{"component " + Quoted(setup.name) + " sets " + Quoted(value.target) + ", which its model cannot take"};
-      slot->value = value.value;
-      setup.overrides.push_back(*slot);
+      std::vector<runtime::ValueOverride> slots = FindSettable(model, value.target);
+      if (slots.size() != 1) {
+        return UsageError{"component " + Quoted(setup.name) + " sets " + Quoted(value.target) + ", which its model cannot take"};
+      }
+      slots.front().value = value.value;
+      setup.overrides.push_back(slots.front());
     }
     setups.push_back(std::move(setup));
   }
@@ -605,9 +643,20 @@ std::optional<UsageError> CheckOptionsEarly(const RunOptions& options) {
   return std::nullopt;
 }
 
+// 0 is the manager's word for "every process cycle"; on the command line
+// it would be a row every zero seconds.
+std::optional<UsageError> CheckOutputStep(const RunOptions& options) {
+  if (!options.output_step || *options.output_step > 0) return std::nullopt;
+  return UsageError{fmt::format("--output-step must be a positive number of seconds, not {}; leave it out for a row every "
+                                "process cycle (1/fs)",
+                                *options.output_step)};
+}
+
 int RunCommand(const RunOptions& options) {
-  if (std::optional<UsageError> error = CheckOptionsEarly(options)) {
-    PrintError(error->message);
+  std::optional<UsageError> early = CheckOptionsEarly(options);
+  if (!early) early = CheckOutputStep(options);
+  if (early) {
+    PrintError(early->message);
     return kExitUsage;
   }
   SourceManager sources;

@@ -85,6 +85,7 @@ struct Component {
   std::string name;
   std::uint32_t model = 0;  // index into Program::models
   SolverType solver_type = SolverType::Auto;
+  SourceSpan solver_type_span;  // invalid when the component does not set SolverType
   std::vector<Override> overrides;
   SourceSpan span;
 };

@@ -9,6 +9,7 @@
 #include "compiler/sema/limits.h"
 #include "compiler/sema/suggest.h"
 #include "runtime/integrators/integration_base.h"
+#include "runtime/manager/time_grid.h"
 
 namespace cdpm::sema {
 namespace {
@@ -129,6 +130,7 @@ class ApplicationResolver {
     SeenSettings seen;
     const ast::Setting* time_step = nullptr;
     const ast::Setting* fs = nullptr;
+    const ast::Setting* stop_time = nullptr;
     for (const ast::Setting& setting : ast_application_.settings) {
       const std::string& name = setting.name.text;
       if (std::find(kSettings.begin(), kSettings.end(), name) == kSettings.end()) {
@@ -146,9 +148,20 @@ class ApplicationResolver {
       if (!value) continue;
       if (name == "TimeStep") application_.time_step = *value, time_step = &setting;
       if (name == "fs") application_.fs = *value, fs = &setting;
-      if (name == "StopTime") application_.stop_time = *value;
+      if (name == "StopTime") application_.stop_time = *value, stop_time = &setting;
     }
     CheckCycleAgainstTimeStep(time_step, fs);
+    CheckStepCount(time_step, stop_time);
+  }
+
+  // The run counts TimeSteps in doubles, exact only up to runtime::kMaxTimeSteps.
+  void CheckStepCount(const ast::Setting* time_step, const ast::Setting* stop_time) {
+    const double steps = application_.stop_time / application_.time_step;
+    if (steps <= runtime::kMaxTimeSteps) return;
+    auto builder = diagnostics_.Emit(stop_time ? stop_time->span : time_step->span, DiagnosticId::TooManyTimeSteps,
+                                     fmt::format("{}", application_.stop_time), fmt::format("{}", steps),
+                                     fmt::format("{}", application_.time_step), fmt::format("{}", runtime::kMaxTimeSteps));
+    if (stop_time && time_step) builder.Note(time_step->span, DiagnosticId::NoteSetHere, "TimeStep");
   }
 
   // One process cycle (1/fs) holds a whole number of TimeSteps: the
@@ -290,7 +303,7 @@ class ApplicationResolver {
       if (setting.name.text == "SolverType") {
         if (!NoIndex(setting)) continue;
         auto word = WordOf(setting, {"Auto", "ODE", "DAE"}, DiagnosticId::InvalidSolverType);
-        if (word) resolved.solver_type = static_cast<ir::SolverType>(*word);
+        if (word) resolved.solver_type = static_cast<ir::SolverType>(*word), resolved.solver_type_span = setting.span;
         continue;
       }
       if (resolution) ResolveOverride(*resolution, setting, resolved);
@@ -348,6 +361,11 @@ class ApplicationResolver {
     auto range = ElementRange(*symbol, setting.index, setting.span, /*whole_array_allowed=*/true);
     std::optional<double> value = NumberOf(setting);
     if (!range || !value) return;
+    if (!std::isfinite(*value)) {
+      diagnostics_.Emit(module_.expr(setting.value).span, DiagnosticId::OverrideNotFinite, setting.name.text,
+                        std::isnan(*value) ? std::string("NaN") : fmt::format("{}", *value));
+      return;
+    }
     for (std::int64_t element = range->first; element < range->second; ++element) {
       component.overrides.push_back({ElementName(*symbol, element), *value, setting.span});
     }

@@ -7,9 +7,6 @@ namespace cdpm::runtime {
 
 namespace {
 
-// Beyond 2^53 steps, step indices stop being exact doubles.
-constexpr double kMaxSteps = 9007199254740992.0;
-
 std::string Number(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%g", value);
@@ -22,7 +19,7 @@ bool Positive(double value) { return std::isfinite(value) && value > 0; }
 std::int64_t WholeSteps(double period, double time_step) {
   const double ratio = period / time_step;
   const double whole = std::round(ratio);
-  if (whole < 1 || whole > kMaxSteps) return 0;
+  if (whole < 1 || whole > kMaxTimeSteps) return 0;
   return std::fabs(ratio - whole) <= kGridRounding * whole ? static_cast<std::int64_t>(whole) : 0;
 }
 
@@ -50,7 +47,7 @@ std::optional<std::string> TimeGrid::Make(const TimingSettings& settings, TimeGr
     }
   }
   const double steps = settings.stop_time / settings.time_step;
-  if (steps > kMaxSteps) {
+  if (steps > kMaxTimeSteps) {
     return "StopTime " + Number(settings.stop_time) + " s is too many TimeSteps (" + Number(steps) + ") to count exactly";
   }
   const double nearest = std::round(steps);

@@ -39,6 +39,9 @@ class TimeGrid {
   std::int64_t steps_per_output_ = 1;
 };
 
+// Beyond 2^53 steps, step indices stop being exact doubles.
+inline constexpr double kMaxTimeSteps = 9007199254740992.0;
+
 // Relative rounding allowed when a period must be a whole number of TimeSteps.
 inline constexpr double kGridRounding = 1e-9;
 
