@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstdlib>
@@ -14,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "compiler/analysis/analyse.h"
@@ -21,16 +23,18 @@
 #include "compiler/analysis/node_names.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/driver/command.h"
+#include "compiler/driver/component_analysis.h"
 #include "compiler/ir/resolved_model.h"
 #include "compiler/sema/load_program.h"
+#include "compiler/sema/suggest.h"
 
 namespace cdpm::driver {
 namespace {
 
 struct CheckOptions {
   std::string file;
-  std::string model;  // --model: accepted for symmetry with `run`; check checks everything
-  std::string app;
+  std::string model;  // --model: report on this model only
+  std::string app;    // --app: report on this application and its components' models
   bool json = false;
   bool explain_loops = false;  // print each loop's members and incidence after its model's line
 };
@@ -39,11 +43,15 @@ struct CheckOptions {
 // and no model needs this much text.
 constexpr std::uintmax_t kMaxSourceBytes = 64u * 1024 * 1024;
 
-// What the check found, beyond the diagnostics: one summary line and one JSON object per model.
+// What the check found, beyond the diagnostics: one summary line and one
+// JSON object per model and per application.
 struct CheckResult {
   std::vector<std::string> summaries;
   nlohmann::json models = nlohmann::json::array();
+  nlohmann::json applications = nlohmann::json::array();
+  std::string usage_error;  // --model or --app names nothing in the file
 };
+
 
 // Whether the main file can be read, or the reason it cannot. LoadProgram
 // reads it (and its imports); this tells a usage error from a model error.
@@ -110,24 +118,165 @@ nlohmann::json LoopsJson(const ir::ResolvedModel& model, const std::vector<analy
   return json;
 }
 
-// Models of the checked file itself are classified and reported; imported ones
-// are resolved (and their errors shown) but not analysed here.
+nlohmann::json ModelJson(const ir::ResolvedModel& model, const analysis::CheckResult& checked) {
+  std::vector<std::string> outputs;
+  for (const ir::Variable& variable : model.defined) {
+    if (variable.kind == ir::VarKind::Output) outputs.push_back(variable.name);
+  }
+  return {{"name", model.name},
+          {"class", std::string(analysis::ModelClassName(checked.model_class))},
+          {"parameters", NamesOf(model.parameters)},
+          {"inputs", NamesOf(model.inputs)},
+          {"states", NamesOf(model.states)},
+          {"algebraics", NamesOf(model.algebraics)},
+          {"outputs", outputs},
+          {"loops", LoopsJson(model, checked.loops)},
+          {"units", UnitsOf(model)}};
+}
+
+void SummarizeModel(const CheckOptions& options, const ir::ResolvedModel& model, DiagnosticEngine& diagnostics,
+                    CheckResult& result) {
+  analysis::CheckResult checked = analysis::Check(model, diagnostics);
+  result.summaries.push_back("model " + model.name + ": " + std::string(analysis::ModelClassName(checked.model_class)) +
+                             ", " + Counted(model.states.size(), "state") + ", " +
+                             Counted(model.algebraics.size(), "algebraic") + ", " + LoopSummary(model, checked.loops));
+  if (options.explain_loops) result.summaries.push_back(analysis::ExplainLoops(model, checked.loops));
+  result.models.push_back(ModelJson(model, checked));
+}
+
+// The name of a signal's end, "pend.theta".
+std::string EndName(const ir::Program& program, const ir::Application& app, const ir::SignalEnd& end) {
+  const ir::Component& component = app.components.at(end.component);
+  const ir::ResolvedModel& model = program.models.at(component.model);
+  const std::vector<ir::Variable>* variables = &model.defined;
+  switch (end.kind) {
+    case ir::VarKind::State: variables = &model.states; break;
+    case ir::VarKind::Algebraic: variables = &model.algebraics; break;
+    case ir::VarKind::Input: variables = &model.inputs; break;
+    case ir::VarKind::Parameter: variables = &model.parameters; break;
+    case ir::VarKind::Output:
+    case ir::VarKind::Var: break;
+  }
+  return component.name + "." + variables->at(end.index).name;
+}
+
+std::string IntegratorName(const std::optional<ir::IntegratorChoice>& integrator, const char* unnamed) {
+  return integrator ? integrator->algorithm : unnamed;
+}
+
+nlohmann::json IntegratorJson(const std::optional<ir::IntegratorChoice>& integrator, const char* unnamed) {
+  nlohmann::json properties = nlohmann::json::object();
+  if (integrator) {
+    for (const ir::PropertySetting& setting : integrator->properties) properties[setting.name] = setting.value;
+  }
+  return {{"algorithm", IntegratorName(integrator, unnamed)}, {"properties", properties}};
+}
+
+// The form `run` would solve the component in, after analysing it the same way.
+std::optional<analysis::EvaluationForm> ComponentForm(const ir::Program& program, const ir::Component& component,
+                                                      DiagnosticEngine& diagnostics) {
+  std::optional<analysis::AnalysedModel> analysed =
+      AnalyseComponent(program.models.at(component.model), component.solver_type, component.solver_type_span,
+                       PassOn::ErrorsOnly, diagnostics);
+  if (!analysed) return std::nullopt;
+  return analysed->form;
+}
+
+void SummarizeApplication(const ir::Program& program, const ir::Application& app, DiagnosticEngine& diagnostics,
+                          CheckResult& result) {
+  const std::string ode_algorithm = IntegratorName(app.ode_integrator, kDefaultOdeAlgorithm);
+  const std::string dae_algorithm = IntegratorName(app.dae_integrator, kDefaultDaeAlgorithm);
+  std::string components_text;
+  nlohmann::json components = nlohmann::json::array();
+  for (const ir::Component& component : app.components) {
+    const std::string& model = program.models.at(component.model).name;
+    std::optional<analysis::EvaluationForm> form = ComponentForm(program, component, diagnostics);
+    const bool dae = form == analysis::EvaluationForm::Dae;
+    nlohmann::json overrides = nlohmann::json::object();
+    for (const ir::Override& value : component.overrides) overrides[value.target] = value.value;
+    nlohmann::json json = {{"name", component.name},
+                           {"model", model},
+                           {"solver_type", std::string(analysis::SolverTypeName(component.solver_type))},
+                           {"overrides", overrides}};
+    if (form) {
+      json["solved_as"] = dae ? "DAE" : "ODE";
+      json["algorithm"] = dae ? dae_algorithm : ode_algorithm;
+    }
+    components.push_back(std::move(json));
+    components_text += (components_text.empty() ? "" : ", ") + component.name + ": " + model;
+    if (form) components_text += std::string(" by ") + (dae ? dae_algorithm : ode_algorithm);
+  }
+  nlohmann::json connections = nlohmann::json::array();
+  for (const ir::Connection& connection : app.connections) {
+    connections.push_back({{"from", EndName(program, app, connection.from)}, {"to", EndName(program, app, connection.to)}});
+  }
+  result.summaries.push_back(fmt::format("application {}: {}{}, {}, TimeStep {} s, fs {} Hz, StopTime {} s{}", app.name,
+                                         Counted(app.components.size(), "component"),
+                                         components_text.empty() ? "" : " (" + components_text + ")",
+                                         Counted(app.connections.size(), "connection"), app.time_step, app.fs,
+                                         app.stop_time, app.adaptive_time_step ? ", AdaptiveTimeStep" : ""));
+  result.applications.push_back({{"name", app.name},
+                                 {"time_step", app.time_step},
+                                 {"fs", app.fs},
+                                 {"stop_time", app.stop_time},
+                                 {"adaptive_time_step", app.adaptive_time_step},
+                                 {"integrators", {{"ODE", IntegratorJson(app.ode_integrator, kDefaultOdeAlgorithm)},
+                                                  {"DAE", IntegratorJson(app.dae_integrator, kDefaultDaeAlgorithm)}}},
+                                 {"components", components},
+                                 {"connections", connections}});
+}
+
+// What `check` reports on: the application or model named, or everything
+// in the checked file itself (imported ones are resolved, and their errors
+// shown, but not reported on). An application brings its components' models.
+std::optional<std::string> Select(const CheckOptions& options, const ir::Program& program,
+                                  std::vector<const ir::ResolvedModel*>& models,
+                                  std::vector<const ir::Application*>& applications) {
+  const auto add_model = [&](const ir::ResolvedModel& model) {
+    if (std::find(models.begin(), models.end(), &model) == models.end()) models.push_back(&model);
+  };
+  if (!options.app.empty()) {
+    std::vector<std::string> names;
+    for (const ir::Application& app : program.applications) {
+      names.push_back(app.name);
+      if (app.name != options.app) continue;
+      applications.push_back(&app);
+      for (const ir::Component& component : app.components) add_model(program.models.at(component.model));
+      return std::nullopt;
+    }
+    return "no application '" + options.app + "' in '" + options.file + "'" + sema::SuggestionSuffix(options.app, names);
+  }
+  if (!options.model.empty()) {
+    std::vector<std::string> names;
+    for (const ir::ResolvedModel& model : program.models) {
+      names.push_back(model.name);
+      if (model.name != options.model) continue;
+      add_model(model);
+      return std::nullopt;
+    }
+    return "no model '" + options.model + "' in '" + options.file + "'" + sema::SuggestionSuffix(options.model, names);
+  }
+  for (const ir::ResolvedModel& model : program.models) {
+    if (model.in_main_file) add_model(model);
+  }
+  for (const ir::Application& app : program.applications) {
+    if (app.in_main_file) applications.push_back(&app);
+  }
+  return std::nullopt;
+}
+
 CheckResult Summarize(const CheckOptions& options, const ir::Program& program, DiagnosticEngine& diagnostics) {
   CheckResult result;
-  for (const ir::ResolvedModel& model : program.models) {
-    if (!model.in_main_file) continue;
-    analysis::CheckResult checked = analysis::Check(model, diagnostics);
-    std::string class_name(analysis::ModelClassName(checked.model_class));
-    result.summaries.push_back("model " + model.name + ": " + class_name + ", " +
-                               Counted(model.states.size(), "state") + ", " +
-                               Counted(model.algebraics.size(), "algebraic") + ", " + LoopSummary(model, checked.loops));
-    if (options.explain_loops) result.summaries.push_back(analysis::ExplainLoops(model, checked.loops));
-    result.models.push_back({{"name", model.name},
-                             {"class", class_name},
-                             {"states", NamesOf(model.states)},
-                             {"algebraics", NamesOf(model.algebraics)},
-                             {"loops", LoopsJson(model, checked.loops)},
-                             {"units", UnitsOf(model)}});
+  std::vector<const ir::ResolvedModel*> models;
+  std::vector<const ir::Application*> applications;
+  if (std::optional<std::string> error = Select(options, program, models, applications)) {
+    result.usage_error = *error;
+    return result;
+  }
+  for (const ir::ResolvedModel* model : models) SummarizeModel(options, *model, diagnostics, result);
+  for (const ir::Application* app : applications) SummarizeApplication(program, *app, diagnostics, result);
+  if (models.empty() && applications.empty()) {
+    diagnostics.Emit(SourceSpan{}, DiagnosticId::NothingToCheck, options.file);
   }
   return result;
 }
@@ -142,7 +291,8 @@ bool StderrWantsColor() { return isatty(STDERR_FILENO) == 1 && std::getenv("NO_C
 void Report(const CheckOptions& options, const CheckResult& result, const DiagnosticEngine& diagnostics) {
   RenderConsole(diagnostics, std::cerr, ConsoleStyle{StderrWantsColor()});
   if (options.json) {
-    nlohmann::json report = {{"models", result.models}, {"diagnostics", RenderJson(diagnostics)}};
+    nlohmann::json report = {
+        {"models", result.models}, {"applications", result.applications}, {"diagnostics", RenderJson(diagnostics)}};
     std::cout << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     return;
   }
@@ -164,6 +314,11 @@ int RunCheck(const CheckOptions& options) {
     return std::filesystem::is_regular_file(options.file, error) ? kExitModelErrors : kExitUsage;
   }
   CheckResult result = LoadAndCheck(options, sources, diagnostics);
+  if (!result.usage_error.empty()) {
+    RenderConsole(diagnostics, std::cerr, ConsoleStyle{StderrWantsColor()});
+    std::cerr << "error: " << result.usage_error << '\n';
+    return kExitUsage;
+  }
   Report(options, result, diagnostics);
   return diagnostics.has_errors() ? kExitModelErrors : kExitSuccess;
 }
@@ -172,8 +327,8 @@ void InstallCheck(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<CheckOptions>();
   CLI::App* command = app.add_subcommand("check", "Parse, resolve and classify a file; print its diagnostics");
   command->add_option("FILE", options->file, "the .cdpm file")->required();
-  CLI::Option* model = command->add_option("--model", options->model, "the model to report on");
-  command->add_option("--app", options->app, "the application to report on")->excludes(model);
+  CLI::Option* model = command->add_option("--model", options->model, "report on this model only");
+  command->add_option("--app", options->app, "report on this application and the models of its components")->excludes(model);
   command->add_flag("--json", options->json, "print one JSON object with the models and diagnostics");
   command->add_flag("--explain-loops", options->explain_loops,
                     "explain each algebraic loop: its members, a cycle, and which equation reads which member");

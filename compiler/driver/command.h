@@ -29,6 +29,10 @@ struct CommandEntry {
 
 std::vector<CommandEntry>& CommandTable();
 
+// The algorithms of an application that names no integrator of that kind.
+inline constexpr const char* kDefaultOdeAlgorithm = "RungeKutta4";
+inline constexpr const char* kDefaultDaeAlgorithm = "IDA";
+
 struct CommandRegistrar {
   CommandRegistrar(int order, CommandInstaller install) { CommandTable().push_back({order, std::move(install)}); }
 };

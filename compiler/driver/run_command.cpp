@@ -24,6 +24,7 @@
 #include "compiler/codegen/compile_model.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/driver/command.h"
+#include "compiler/driver/component_analysis.h"
 #include "compiler/sema/load_program.h"
 #include "compiler/sema/suggest.h"
 #include "runtime/integrators/property_settings.h"
@@ -139,6 +140,7 @@ struct PlannedComponent {
   std::string name;  // empty for a single model run
   std::uint32_t model = 0;
   ir::SolverType solver_type = ir::SolverType::Auto;
+  SourceSpan solver_type_span;  // where the application chose solver_type; invalid otherwise
   std::vector<ir::Override> overrides;
 };
 
@@ -194,7 +196,8 @@ std::optional<UsageError> ChooseTarget(const ir::Program& program, const RunOpti
       if (app.name != app_name) continue;
       target.application = &app;
       for (const ir::Component& component : app.components) {
-        target.components.push_back({component.name, component.model, component.solver_type, component.overrides});
+        target.components.push_back(
+            {component.name, component.model, component.solver_type, component.solver_type_span, component.overrides});
       }
       return std::nullopt;
     }
@@ -211,7 +214,7 @@ std::optional<UsageError> ChooseTarget(const ir::Program& program, const RunOpti
     return UsageError{"no model " + Quoted(model_name) + " in " + Quoted(options.file) +
                       sema::SuggestionSuffix(model_name, all) + (all.empty() ? "" : " (models: " + JoinQuoted(all) + ")")};
   }
-  target.components.push_back({"", *model, ir::SolverType::Auto, {}});
+  target.components.push_back({"", *model, ir::SolverType::Auto, {}, {}});
   return std::nullopt;
 }
 
@@ -223,7 +226,10 @@ std::optional<UsageError> ApplySolverType(const RunOptions& options, RunTarget& 
   if (type == kTypes.end()) {
     return UsageError{"--solver-type must be Auto, ODE or DAE, not " + Quoted(options.solver_type)};
   }
-  for (PlannedComponent& component : target.components) component.solver_type = type->second;
+  for (PlannedComponent& component : target.components) {
+    component.solver_type = type->second;
+    component.solver_type_span = {};
+  }
   return std::nullopt;
 }
 
@@ -277,8 +283,8 @@ std::optional<UsageError> ChooseAlgorithms(const RunOptions& options, const ir::
     }
     return std::nullopt;
   };
-  if (std::optional<UsageError> error = choose(algorithms.ode, app.ode_integrator, AlgorithmKind::Ode, "RungeKutta4")) return error;
-  return choose(algorithms.dae, app.dae_integrator, AlgorithmKind::Dae, "IDA");
+  if (std::optional<UsageError> error = choose(algorithms.ode, app.ode_integrator, AlgorithmKind::Ode, kDefaultOdeAlgorithm)) return error;
+  return choose(algorithms.dae, app.dae_integrator, AlgorithmKind::Dae, kDefaultDaeAlgorithm);
 }
 
 // ---- Compiling -----------------------------------------------------------
@@ -299,7 +305,8 @@ bool CompileComponents(const ir::Program& program, const RunTarget& target, Algo
     auto key = std::make_pair(component.model, component.solver_type);
     auto found = cache.find(key);
     if (found == cache.end()) {
-      std::optional<analysis::AnalysedModel> analysed = analysis::Analyse(resolved, component.solver_type, diagnostics);
+      std::optional<analysis::AnalysedModel> analysed = AnalyseComponent(
+          resolved, component.solver_type, component.solver_type_span, PassOn::Everything, diagnostics);
       if (!analysed) {
         ok = false;
         compiled.push_back({nullptr, &resolved});

@@ -1,0 +1,22 @@
+#include "compiler/driver/component_analysis.h"
+
+namespace cdpm::driver {
+
+std::optional<analysis::AnalysedModel> AnalyseComponent(const ir::ResolvedModel& model, ir::SolverType solver_type,
+                                                        SourceSpan solver_type_span, PassOn pass_on,
+                                                        DiagnosticEngine& diagnostics) {
+  DiagnosticEngine analysis_diagnostics(diagnostics.sources());
+  std::optional<analysis::AnalysedModel> analysed = analysis::Analyse(model, solver_type, analysis_diagnostics);
+  for (const Diagnostic& diagnostic : analysis_diagnostics.diagnostics()) {
+    const bool error = diagnostic.severity == Severity::Error;
+    if (!error && pass_on == PassOn::ErrorsOnly) continue;
+    DiagnosticBuilder passed = diagnostics.EmitText(diagnostic.span, diagnostic.id, diagnostic.message);
+    for (const DiagnosticNote& note : diagnostic.notes) passed.NoteText(note.span, note.message);
+    if (error && solver_type_span.valid()) {
+      passed.Note(solver_type_span, DiagnosticId::NoteComponentSolverType, analysis::SolverTypeName(solver_type));
+    }
+  }
+  return analysed;
+}
+
+}  // namespace cdpm::driver
