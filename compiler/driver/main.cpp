@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "compiler/driver/command.h"
+#include "compiler/driver/usage_suggestions.h"
 
 namespace cdpm::driver {
 
@@ -27,6 +28,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
+    if (error.get_exit_code() != 0) {
+      if (std::optional<std::string> message = UnknownWordMessage(app, argc, argv)) {
+        std::cerr << "cdpm: error: " << *message << '\n';
+        return kExitUsage;
+      }
+    }
     int code = app.exit(error, std::cout, std::cerr);
     return code == 0 ? kExitSuccess : kExitUsage;
   }

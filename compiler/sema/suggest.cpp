@@ -26,16 +26,21 @@ std::size_t CommonPrefix(std::string_view a, std::string_view b) {
 }
 
 // Costs in thirds of an edit, so that case-only differences rank before real
-// ones: exact 0, case differs 1, substitution, insertion or deletion 3.
+// ones: exact 0, case differs 1, substitution, insertion, deletion or two
+// neighbours swapped ('stpo' for 'stop', the commonest slip of a typist) 3.
 std::size_t WeightedDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> previous(b.size() + 1), current(b.size() + 1);
+  std::vector<std::size_t> before_previous(b.size() + 1), previous(b.size() + 1), current(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) previous[j] = kEdit * j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
     current[0] = kEdit * i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
       std::size_t substitution = a[i - 1] == b[j - 1] ? 0 : (Lower(a[i - 1]) == Lower(b[j - 1]) ? 1 : kEdit);
       current[j] = std::min({previous[j - 1] + substitution, previous[j] + kEdit, current[j - 1] + kEdit});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && a[i - 1] != a[i - 2]) {
+        current[j] = std::min(current[j], before_previous[j - 2] + kEdit);
+      }
     }
+    std::swap(before_previous, previous);
     std::swap(previous, current);
   }
   return previous[b.size()];

@@ -23,6 +23,12 @@ TEST(BestSuggestion, PrefersACaseOnlyDifference) {
   EXPECT_EQ(BestSuggestion("dormandprince", {"DormandPrince", "CashKarp"}), "DormandPrince");
 }
 
+TEST(BestSuggestion, CountsTwoSwappedNeighboursAsOneEdit) {
+  // Two substitutions away from both, but one swap from "--stop".
+  EXPECT_EQ(BestSuggestion("--stpo", {"--step", "--stop"}), "--stop");
+  EXPECT_EQ(BestSuggestion("thteta", {"theta", "thetas"}), "theta");
+}
+
 TEST(BestSuggestion, StaysSilentWhenNothingIsClose) {
   EXPECT_EQ(BestSuggestion("velocity", {"theta", "phi"}), "");
   EXPECT_EQ(BestSuggestion("x", {}), "");
