@@ -26,6 +26,7 @@
 #include "compiler/driver/command.h"
 #include "compiler/sema/load_program.h"
 #include "compiler/sema/suggest.h"
+#include "runtime/integrators/linear_algebra_memory.h"
 #include "runtime/integrators/property_settings.h"
 #include "runtime/manager/simulator_manager.h"
 #include "runtime/output/csv_writer.h"
@@ -259,13 +260,23 @@ std::optional<UsageError> ChooseAlgorithms(const RunOptions& options, const ir::
 struct CompiledComponent {
   std::shared_ptr<const runtime::CompiledModel> model;
   const ir::ResolvedModel* resolved = nullptr;
+  bool ode_form_possible = false;  // an ODE, or an ODE with a loop that SolverType ODE solves inline
 };
 
+// The number of unknowns of the analysed model, as the compiled one will have.
+std::size_t UnknownCount(const analysis::AnalysedModel& analysed) {
+  return analysed.form == analysis::EvaluationForm::Dae ? analysed.unknowns.size() : analysed.model.states.size();
+}
+
 // Compiles each (model, SolverType) pair once, with Jacobians only when the
-// algorithm of its form uses them; false after reporting errors.
+// algorithm of its form uses them; false after reporting errors, or with
+// `too_large` when the algorithm's dense matrices would not fit in memory,
+// which is known before compiling for an algorithm without a sparse solver.
 bool CompileComponents(const ir::Program& program, const RunTarget& target, Algorithms& algorithms,
-                       DiagnosticEngine& diagnostics, std::vector<CompiledComponent>& compiled) {
-  std::map<std::pair<std::uint32_t, ir::SolverType>, std::shared_ptr<const runtime::CompiledModel>> cache;
+                       DiagnosticEngine& diagnostics, std::vector<CompiledComponent>& compiled,
+                       std::optional<UsageError>& too_large) {
+  std::map<std::pair<std::uint32_t, ir::SolverType>, CompiledComponent> cache;
+  const std::uint64_t available = runtime::AvailableMemoryBytes();
   bool ok = true;
   for (const PlannedComponent& component : target.components) {
     const ir::ResolvedModel& resolved = program.models.at(component.model);
@@ -278,8 +289,17 @@ bool CompileComponents(const ir::Program& program, const RunTarget& target, Algo
         compiled.push_back({nullptr, &resolved});
         continue;
       }
+      const AlgorithmInfo& algorithm = *algorithms.For(analysed->form == analysis::EvaluationForm::Dae).info;
+      if (!algorithm.sparse_linear_solver) {
+        const std::string who = component.name.empty() ? "model " + Quoted(resolved.name) : "component " + Quoted(component.name);
+        if (std::optional<std::string> error =
+                runtime::CheckDenseMatrixMemory(algorithm, who, UnknownCount(*analysed), false, available)) {
+          too_large = UsageError{*error};
+          return false;
+        }
+      }
       codegen::CompileOptions compile_options;
-      compile_options.jacobians = algorithms.For(analysed->form == analysis::EvaluationForm::Dae).info->uses_jacobian;
+      compile_options.jacobians = algorithm.uses_jacobian;
       llvm::Expected<runtime::CompiledModel> code = codegen::CompileModel(*analysed, compile_options);
       if (!code) {
         diagnostics.Emit(resolved.span, DiagnosticId::CannotCompileModel, resolved.name, llvm::toString(code.takeError()));
@@ -287,9 +307,11 @@ bool CompileComponents(const ir::Program& program, const RunTarget& target, Algo
         compiled.push_back({nullptr, &resolved});
         continue;
       }
-      found = cache.emplace(key, std::make_shared<const runtime::CompiledModel>(std::move(*code))).first;
+      CompiledComponent entry{std::make_shared<const runtime::CompiledModel>(std::move(*code)), &resolved,
+                              analysed->model_class != analysis::ModelClass::Dae};
+      found = cache.emplace(key, std::move(entry)).first;
     }
-    compiled.push_back({found->second, &resolved});
+    compiled.push_back(found->second);
   }
   return ok;
 }
@@ -474,13 +496,36 @@ std::optional<UsageError> ComponentSetups(const RunTarget& target, const std::ve
   return std::nullopt;
 }
 
-std::optional<UsageError> CheckSolverIsUsed(const RunOptions& options, const Algorithms& algorithms) {
+// --solver names an algorithm of a kind no component is solved as. The
+// remedy offered is one the run then accepts: SolverType DAE turns every
+// model into residual form, SolverType ODE only models without algebraics
+// or residual equations (an ODE whose loop made it a DAE under Auto).
+std::optional<UsageError> CheckSolverIsUsed(const RunOptions& options, const Algorithms& algorithms,
+                                            const std::vector<CompiledComponent>& compiled) {
   if (options.solver.empty()) return std::nullopt;
   const AlgorithmInfo* solver = AlgorithmRegistry::Instance().Find(options.solver);
   const bool dae = solver->kind == AlgorithmKind::Dae;
   if ((dae ? algorithms.dae : algorithms.ode).used) return std::nullopt;
-  return UsageError{Quoted(solver->name) + " is " + (dae ? "a DAE" : "an ODE") + " algorithm, but no component of this run is solved as " +
-                    (dae ? "a DAE; add --solver-type DAE" : "an ODE; add --solver-type ODE")};
+  const std::string problem = Quoted(solver->name) + " is " + (dae ? "a DAE" : "an ODE") +
+                              " algorithm, but no component of this run is solved as " + (dae ? "a DAE" : "an ODE");
+  const std::string verb = options.solver_type.empty() ? "add" : "use";
+  if (dae) return UsageError{problem + "; " + verb + " --solver-type DAE"};
+  for (const CompiledComponent& component : compiled) {
+    if (component.ode_form_possible) continue;
+    return UsageError{problem + ": model " + Quoted(component.resolved->name) +
+                      " has algebraics or residual equations, which only a DAE algorithm solves; use --solver IDA"};
+  }
+  return UsageError{problem + "; " + verb + " --solver-type ODE"};
+}
+
+// Notes on what the run will do that the user may not expect.
+void PrintStartNotes(const RunOptions& options, const ir::Application& app, const runtime::SimulatorManager& manager) {
+  std::string turn_off = options.adaptive ? "leave out --adaptive" : "";
+  if (app.adaptive_time_step) {
+    turn_off += (turn_off.empty() ? "" : " and ") + std::string("set AdaptiveTimeStep = false in application ") +
+                Quoted(app.name);
+  }
+  for (const std::string& note : manager.StartNotes(turn_off)) std::cerr << "note: " << note << '\n';
 }
 
 // The layout columns `--plot-vars` names; all when empty.
@@ -634,14 +679,19 @@ int RunCommand(const RunOptions& options) {
     return kExitUsage;
   }
   std::vector<CompiledComponent> compiled;
-  const bool compiled_ok = CompileComponents(*program, target, algorithms, diagnostics, compiled);
+  std::optional<UsageError> too_large;
+  const bool compiled_ok = CompileComponents(*program, target, algorithms, diagnostics, compiled, too_large);
   report_diagnostics();
+  if (too_large) {
+    PrintError(too_large->message);
+    return kExitUsage;
+  }
   if (!compiled_ok || diagnostics.has_errors()) return kExitModelErrors;
 
   std::vector<runtime::ComponentSetup> setups;
   std::vector<runtime::Route> routes;
   usage = ComponentSetups(target, compiled, algorithms, setups);
-  if (!usage) usage = CheckSolverIsUsed(options, algorithms);
+  if (!usage) usage = CheckSolverIsUsed(options, algorithms, compiled);
   if (!usage) usage = ApplyPropertyOptions(options, algorithms);
   if (!usage) usage = ApplyParamOptions(options, target, setups);
   if (usage) {
@@ -658,6 +708,7 @@ int RunCommand(const RunOptions& options) {
     PrintError(*error);
     return kExitUsage;
   }
+  PrintStartNotes(options, app, manager);
   return Simulate(options, manager);
 }
 

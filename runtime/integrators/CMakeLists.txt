@@ -5,6 +5,7 @@ add_library(cdpm_integrators
   property_settings.cpp
   registry.cpp
   solver_failure.cpp
+  linear_algebra_memory.cpp
   fixed_step_algorithm.cpp
   euler.cpp
   heun.cpp

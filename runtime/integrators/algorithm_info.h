@@ -32,6 +32,11 @@ struct AlgorithmInfo {
   bool error_estimation = false;
   int error_estimate_order = 0;  // 0 when adaptive order or no estimate
   bool uses_jacobian = false;
+  // The n x n matrices of doubles it allocates for n unknowns (Jacobian, LU
+  // factors, copies), 0 for none; replaced by a sparse one for a large sparse
+  // model when sparse_linear_solver (see linear_algebra_memory.h).
+  int dense_matrices = 0;
+  bool sparse_linear_solver = false;
   std::string cpu_usage;
   std::string usage;
   std::vector<PropertyId> properties;

@@ -43,6 +43,21 @@ AlgorithmInfo MakeInfo(std::string name, std::string library, AlgorithmKind kind
   return info;
 }
 
+// The dense matrices an implicit algorithm allocates (see AlgorithmInfo).
+AlgorithmInfo WithDenseMatrices(AlgorithmInfo info, int dense_matrices, bool sparse_linear_solver) {
+  info.dense_matrices = dense_matrices;
+  info.sparse_linear_solver = sparse_linear_solver;
+  return info;
+}
+
+// Rosenbrock4: the model's Jacobian, odeint's iteration matrix factored in
+// place, and the temporary uBLAS makes when it adds the identity to it.
+constexpr int kRosenbrock4DenseMatrices = 3;
+// CVODE: the iteration matrix and the saved Jacobian it reuses between setups.
+constexpr int kCvodeDenseMatrices = 2;
+// IDA: the iteration matrix only.
+constexpr int kIdaDenseMatrices = 1;
+
 }  // namespace
 
 const AlgorithmInfo& EulerInfo() {
@@ -98,31 +113,37 @@ const AlgorithmInfo& Fehlberg78Info() {
 }
 
 const AlgorithmInfo& Rosenbrock4Info() {
-  static const AlgorithmInfo info = MakeInfo(
-      "Rosenbrock4", "Boost.Odeint", AlgorithmKind::Ode, {4, 4, true, false, true, true, 0, true}, "Very high",
-      "Good for stiff problems; more expensive per step due to Jacobian evaluations but stable for stiff problems.",
-      kOdeintAdaptiveProperties);
+  static const AlgorithmInfo info = WithDenseMatrices(
+      MakeInfo(
+          "Rosenbrock4", "Boost.Odeint", AlgorithmKind::Ode, {4, 4, true, false, true, true, 0, true}, "Very high",
+          "Good for stiff problems; more expensive per step due to Jacobian evaluations but stable for stiff problems.",
+          kOdeintAdaptiveProperties),
+      kRosenbrock4DenseMatrices, false);
   return info;
 }
 
 const AlgorithmInfo& CvodeAdamsInfo() {
-  static const AlgorithmInfo info =
+  static const AlgorithmInfo info = WithDenseMatrices(
       MakeInfo("CvodeAdams", "SUNDIALS", AlgorithmKind::Ode, {1, 12, true, true, true, true, 0, true}, "Moderate",
-               "Non-stiff ODEs; variable order and adaptive steps for efficient integration.", kSundialsProperties);
+               "Non-stiff ODEs; variable order and adaptive steps for efficient integration.", kSundialsProperties),
+      kCvodeDenseMatrices, true);
   return info;
 }
 
 const AlgorithmInfo& CvodeBdfInfo() {
-  static const AlgorithmInfo info = MakeInfo(
-      "CvodeBDF", "SUNDIALS", AlgorithmKind::Ode, {1, 5, true, true, true, true, 0, true}, "Moderate",
-      "Stiff ODEs; robustness and adaptive order make it suitable for difficult problems.", kCvodeBdfProperties);
+  static const AlgorithmInfo info = WithDenseMatrices(
+      MakeInfo("CvodeBDF", "SUNDIALS", AlgorithmKind::Ode, {1, 5, true, true, true, true, 0, true}, "Moderate",
+               "Stiff ODEs; robustness and adaptive order make it suitable for difficult problems.",
+               kCvodeBdfProperties),
+      kCvodeDenseMatrices, true);
   return info;
 }
 
 const AlgorithmInfo& IdaInfo() {
-  static const AlgorithmInfo info = MakeInfo(
-      "IDA", "SUNDIALS", AlgorithmKind::Dae, {1, 5, true, true, true, true, 0, true}, "Moderate",
-      "Problems where ODE solvers fail due to algebraic loops or other constraints.", kSundialsProperties);
+  static const AlgorithmInfo info = WithDenseMatrices(
+      MakeInfo("IDA", "SUNDIALS", AlgorithmKind::Dae, {1, 5, true, true, true, true, 0, true}, "Moderate",
+               "Problems where ODE solvers fail due to algebraic loops or other constraints.", kSundialsProperties),
+      kIdaDenseMatrices, true);
   return info;
 }
 

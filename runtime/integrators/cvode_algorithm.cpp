@@ -41,6 +41,8 @@ SolveFailure SolveFailureOf(int flag) {
       return SolveFailure::kLinearSetup;
     case CV_LSOLVE_FAIL:
       return SolveFailure::kLinearSolve;
+    case CV_MEM_FAIL:
+      return SolveFailure::kOutOfMemory;
     case CV_RHSFUNC_FAIL:
     case CV_FIRST_RHSFUNC_ERR:
     case CV_REPTD_RHSFUNC_ERR:

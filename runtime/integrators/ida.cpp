@@ -52,6 +52,8 @@ SolveFailure SolveFailureOf(int flag) {
       return SolveFailure::kLinearSetup;
     case IDA_LSOLVE_FAIL:
       return SolveFailure::kLinearSolve;
+    case IDA_MEM_FAIL:
+      return SolveFailure::kOutOfMemory;
     case IDA_RES_FAIL:
     case IDA_REP_RES_ERR:
     case IDA_FIRST_RES_FAIL:

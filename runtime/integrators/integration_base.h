@@ -5,6 +5,7 @@
 // did, and returns typed failures: it never prints, exits or writes results.
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -32,11 +33,16 @@ struct StepLimits {
   double manager_max_step = 0.001; // TimeStep, or 1/fs with AdaptiveTimeStep
 };
 
+// What kind of failure: the numerics, or an allocation that failed (setup or
+// step), which no property of the algorithm cures.
+enum class FailureKind : std::uint8_t { Solver, OutOfMemory };
+
 struct IntegrationFailure {
   std::string algorithm;
   double time = 0;
   std::string reason;  // the solver's own words, such as "convergence test failures"
   std::string remedy;  // empty when none is known
+  FailureKind kind = FailureKind::Solver;
 };
 
 struct AdvanceReport {

@@ -13,26 +13,30 @@ namespace ublas = boost::numeric::ublas;
 using UblasState = ublas::vector<double>;
 
 // odeint's Jacobian signature: J = df/dy and, by a forward difference in t, df/dt.
+// odeint passes the system by value at every step, so copies share one
+// workspace instead of copying an n x n matrix each time.
 class ModelJacobian {
  public:
   explicit ModelJacobian(ModelInstance& component)
-      : component_(&component), jac_(component.size() * component.size()), f0_(component.size()),
-        f1_(component.size()) {}
+      : component_(&component), workspace_(std::make_shared<Workspace>(component.size())) {}
 
   void operator()(const UblasState& y, ublas::matrix<double>& jac, double t, UblasState& dfdt) {
     const std::size_t n = component_->size();
-    Evaluate(component_->Rhs(t, odeint_support::FirstElement(y), f0_.data()), t);
+    std::vector<double>& model_jac = workspace_->jac;
+    std::vector<double>& f0 = workspace_->f0;
+    std::vector<double>& f1 = workspace_->f1;
+    Evaluate(component_->Rhs(t, odeint_support::FirstElement(y), f0.data()), t);
     if (component_->model().ode_jacobian != nullptr) {
-      Evaluate(component_->OdeJacobian(t, odeint_support::FirstElement(y), jac_.data()), t);
+      Evaluate(component_->OdeJacobian(t, odeint_support::FirstElement(y), model_jac.data()), t);
     } else {
-      Evaluate(ForwardDifferenceJacobian(*component_, t, odeint_support::FirstElement(y), f0_.data(), jac_), t);
+      Evaluate(ForwardDifferenceJacobian(*component_, t, odeint_support::FirstElement(y), f0.data(), model_jac), t);
     }
     for (std::size_t row = 0; row < n; ++row) {
-      for (std::size_t column = 0; column < n; ++column) jac(row, column) = jac_[row + n * column];
+      for (std::size_t column = 0; column < n; ++column) jac(row, column) = model_jac[row + n * column];
     }
     const double dt = std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(std::abs(t), 1.0);
-    Evaluate(component_->Rhs(t + dt, odeint_support::FirstElement(y), f1_.data()), t);
-    for (std::size_t i = 0; i < n; ++i) dfdt[i] = (f1_[i] - f0_[i]) / dt;
+    Evaluate(component_->Rhs(t + dt, odeint_support::FirstElement(y), f1.data()), t);
+    for (std::size_t i = 0; i < n; ++i) dfdt[i] = (f1[i] - f0[i]) / dt;
   }
 
  private:
@@ -40,8 +44,13 @@ class ModelJacobian {
     if (status != kModelOk) throw odeint_support::ModelEvaluationError{status, t};
   }
 
+  struct Workspace {
+    explicit Workspace(std::size_t n) : jac(n * n), f0(n), f1(n) {}
+    std::vector<double> jac, f0, f1;
+  };
+
   ModelInstance* component_;
-  std::vector<double> jac_, f0_, f1_;
+  std::shared_ptr<Workspace> workspace_;
 };
 
 struct Rosenbrock4Traits {

@@ -9,14 +9,20 @@
 
 namespace cdpm::runtime {
 
-// "the model produced NaN or infinity in y[3] (x)", "algebraic loop solve did not converge", ...
+// "the model produced NaN or infinity in y[3] (x)", "... in the output 'y'",
+// "algebraic loop solve did not converge", ...
 std::string ModelStatusReason(int status, const ModelInstance& component);
 
 // The remedy for a failing model status: DAE form for a failed or singular
-// algebraic-loop solve, `nonfinite_remedy` (the algorithm's own) for NaN or infinity.
-std::string ModelStatusRemedy(int status, std::string nonfinite_remedy);
+// algebraic-loop solve; for NaN or infinity, guarding a function's argument
+// when the NaN came from finite values (a domain error, which no step size
+// avoids), else `nonfinite_remedy` (the algorithm's own).
+std::string ModelStatusRemedy(int status, const ModelInstance& component, std::string nonfinite_remedy);
 
 Status Failure(const AlgorithmInfo& info, double time, std::string reason, std::string remedy);
+// An allocation failed while `what` ("stepping", "SUNDenseMatrix"): "out of
+// memory (while stepping)", FailureKind::OutOfMemory.
+Status OutOfMemory(const AlgorithmInfo& info, double time, const std::string& what);
 // A failure with ModelStatusReason and ModelStatusRemedy.
 Status ModelFailure(const AlgorithmInfo& info, double time, int status, const ModelInstance& component,
                     std::string nonfinite_remedy);

@@ -14,27 +14,19 @@ namespace cdpm::runtime::sundials_support {
 
 namespace {
 
-std::string ModelRemedy(int model_status) {
-  return ModelStatusRemedy(model_status, "set MaxTimeStep, or check the model where it divides, takes sqrt or log");
+std::string ModelRemedy(int model_status, const ModelInstance& component) {
+  return ModelStatusRemedy(model_status, component,
+                           "set MaxTimeStep, or check the model where it divides, takes sqrt or log");
 }
 
 }  // namespace
-
-bool UsesSparseLinearSolver(const CompiledModel& model) {
-  const bool has_sparse_jacobian = model.dae ? model.dae_sparse_jacobian != nullptr
-                                             : model.ode_sparse_jacobian != nullptr;
-  const std::size_t n = model.unknown_count;
-  if (!has_sparse_jacobian || n < kSparseMinUnknowns) return false;
-  if (model.jacobian_pattern.column_starts.size() != n + 1) return false;
-  const double density = static_cast<double>(model.jacobian_pattern.nonzeros()) / (static_cast<double>(n) * n);
-  return density <= kSparseMaxDensity;
-}
 
 int RecordModelStatus(CallbackRecord& record, int status, double t) {
   if (status == kModelOk) return 0;
   record.model_status = status;
   record.model_time = t;
   record.model_reason = ModelStatusReason(status, *record.component);
+  record.model_remedy = ModelRemedy(status, *record.component);
   return status == kModelNonFinite ? 1 : -1;
 }
 
@@ -73,15 +65,18 @@ int EffectiveMaxOrder(const Properties& properties, int method_maximum) {
 }
 
 void SetupCheck::operator()(int flag, const char* call) {
-  if (flag < 0 && status_.ok()) {
-    status_ = Failure(*info_, t0_, std::string(call) + " failed (" + FlagName(name_of_, flag) + ")", "");
+  if (flag >= 0 || !status_.ok()) return;
+  const std::string name = FlagName(name_of_, flag);
+  // CV_MEM_FAIL, IDA_MEM_FAIL and the linear solver interfaces' *LS_MEM_FAIL.
+  if (name.find("MEM_FAIL") != std::string::npos) {
+    status_ = OutOfMemory(*info_, t0_, std::string(call) + ": " + name);
+  } else {
+    status_ = Failure(*info_, t0_, std::string(call) + " failed (" + name + ")", "");
   }
 }
 
 void SetupCheck::NotNull(const void* result, const char* call) {
-  if (result == nullptr && status_.ok()) {
-    status_ = Failure(*info_, t0_, std::string(call) + " failed (out of memory)", "");
-  }
+  if (result == nullptr && status_.ok()) status_ = OutOfMemory(*info_, t0_, std::string(call) + " returned null");
 }
 
 Context CreateContext(SetupCheck& check) {
@@ -138,9 +133,11 @@ void ApplyProperties(const PropertySetters& set, void* memory, const Properties&
 Status SolveFailureStatus(const AlgorithmInfo& info, double t, SolveFailure kind, const std::string& flag_name,
                           const CallbackRecord& record, long max_num_steps, const MethodRemedies& remedies) {
   const bool model_failed = record.model_status != kModelOk;
+  // A model failure the solver kept retrying with smaller steps (a NaN is
+  // recoverable) caused the error, the convergence failure or the work limit.
   if (model_failed && (kind == SolveFailure::kErrorTest || kind == SolveFailure::kConvergence ||
-                       kind == SolveFailure::kModelCallback)) {
-    return Failure(info, t, record.model_reason, ModelRemedy(record.model_status));
+                       kind == SolveFailure::kModelCallback || kind == SolveFailure::kTooMuchWork)) {
+    return Failure(info, t, record.model_reason, record.model_remedy);
   }
   switch (kind) {
     case SolveFailure::kTooMuchWork:
@@ -158,6 +155,8 @@ Status SolveFailureStatus(const AlgorithmInfo& info, double t, SolveFailure kind
       return Failure(info, t, "the linear solver setup failed unrecoverably", "");
     case SolveFailure::kLinearSolve:
       return Failure(info, t, "the linear solve failed", "set MaxTimeStep");
+    case SolveFailure::kOutOfMemory:
+      return OutOfMemory(info, t, "while stepping");
     case SolveFailure::kModelCallback:
     case SolveFailure::kOther:
       break;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "runtime/integrators/integration_base.h"
+#include "runtime/integrators/linear_algebra_memory.h"
 
 namespace cdpm::runtime::sundials_support {
 
@@ -37,12 +38,8 @@ using Vector = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
 using Matrix = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
 using LinearSolver = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinearSolverDeleter>;
 
-// The dense solver serves most models. KLU is chosen when the model is large
-// and sparse: it has a sparse Jacobian and pattern, n >= 100 unknowns, and at
-// most 10% of the Jacobian's entries are structurally nonzero.
-constexpr std::size_t kSparseMinUnknowns = 100;
-constexpr double kSparseMaxDensity = 0.10;
-bool UsesSparseLinearSolver(const CompiledModel& model);
+// The dense solver serves most models; KLU the large sparse ones
+// (UsesSparseLinearSolver, in linear_algebra_memory.h).
 
 // What a callback saw; the solvers return only a code, so the reason is kept here.
 struct CallbackRecord {
@@ -50,6 +47,7 @@ struct CallbackRecord {
   int model_status = kModelOk;  // the last failing model status, kept until read
   double model_time = 0;
   std::string model_reason;
+  std::string model_remedy;
   std::string solver_message;   // the solver's last error message
 };
 
@@ -135,6 +133,7 @@ enum class SolveFailure {
   kLinearSetup,
   kLinearSolve,
   kModelCallback,  // the right-hand side or residual function failed
+  kOutOfMemory,
   kOther,
 };
 

@@ -3,9 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <ctime>
+#include <new>
+#include <optional>
 
+#include <fmt/format.h>
+
+#include "runtime/integrators/linear_algebra_memory.h"
+#include "runtime/integrators/solver_failure.h"
 #include "runtime/manager/realtime_pacer.h"
 
 namespace cdpm::runtime {
@@ -58,8 +63,58 @@ std::optional<std::string> SimulatorManager::Setup(const ManagerSettings& settin
   for (const Route& route : routes) {
     if (std::optional<std::string> error = AddRoute(route)) return error;
   }
+  if (std::optional<std::string> error = CheckMinTimeSteps()) return error;
   BuildLayout();
   return std::nullopt;
+}
+
+StepLimits SimulatorManager::Limits() const {
+  StepLimits limits;
+  limits.time_step = grid_.time_step();
+  limits.manager_max_step = settings_.adaptive_time_step ? grid_.cycle_period() : grid_.time_step();
+  return limits;
+}
+
+// A MinTimeStep above the largest step the algorithm may take cannot be met.
+std::optional<std::string> SimulatorManager::CheckMinTimeSteps() const {
+  const StepLimits limits = Limits();
+  for (const std::unique_ptr<Component>& component : components_) {
+    const Properties& properties = component->setup.properties;
+    const double max_step = EffectiveMaxStep(properties, limits);
+    if (properties.min_time_step <= max_step) continue;
+    const std::string bound = properties.max_time_step > 0
+                                  ? fmt::format("MaxTimeStep = {:g}", max_step)
+                                  : fmt::format("{} = {:g} s, as MaxTimeStep is not set",
+                                                settings_.adaptive_time_step ? "1/fs" : "TimeStep", max_step);
+    return fmt::format("MinTimeStep = {:g} s is larger than the largest step {} may take ({}); lower it with "
+                       "--set MinTimeStep={:g}, or set a larger MaxTimeStep",
+                       properties.min_time_step, component->info->name, bound, max_step);
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> SimulatorManager::StartNotes(const std::string& how_to_turn_adaptive_off) const {
+  std::vector<std::string> notes;
+  if (!settings_.adaptive_time_step) return notes;
+  if (!StretchesSyncSteps()) {
+    for (const std::unique_ptr<Component>& component : components_) {
+      if (component->info->error_estimation) continue;
+      const std::string who = component->setup.name.empty() ? "the model" : "component '" + component->setup.name + "'";
+      notes.push_back("AdaptiveTimeStep has no effect: " + who + " uses " + component->info->name +
+                      ", a fixed-step algorithm, so every sync step stays one TimeStep; choose an adaptive "
+                      "algorithm (such as DormandPrince or CvodeBDF) for steps that stretch");
+      break;
+    }
+    return notes;
+  }
+  if (!links_.empty()) {
+    notes.push_back(fmt::format(
+        "AdaptiveTimeStep: routed signals are exchanged at the end of each stretched sync step (up to 1/fs = {:g} s) "
+        "instead of every TimeStep = {:g} s, which can change how a closed loop behaves; {} to exchange them every "
+        "TimeStep",
+        grid_.cycle_period(), grid_.time_step(), how_to_turn_adaptive_off));
+  }
+  return notes;
 }
 
 std::optional<std::string> SimulatorManager::AddComponent(ComponentSetup setup) {
@@ -72,6 +127,11 @@ std::optional<std::string> SimulatorManager::AddComponent(ComponentSetup setup) 
   if (wants_dae != model.dae) {
     return who + " is " + (model.dae ? "a DAE" : "an ODE") + " but '" + component->info->name + "' is " +
            (wants_dae ? "a DAE" : "an ODE") + " algorithm";
+  }
+  const bool sparse = component->info->sparse_linear_solver && UsesSparseLinearSolver(model);
+  if (std::optional<std::string> error =
+          CheckDenseMatrixMemory(*component->info, who, model.unknown_count, sparse, AvailableMemoryBytes())) {
+    return error;
   }
   component->integrator = AlgorithmRegistry::Instance().Create(component->info->name);
   if (component->integrator == nullptr) {
@@ -154,11 +214,14 @@ bool SimulatorManager::StretchesSyncSteps() const {
 }
 
 bool SimulatorManager::InitializeIntegrators(RunOutcome& outcome) {
-  StepLimits limits;
-  limits.time_step = grid_.time_step();
-  limits.manager_max_step = settings_.adaptive_time_step ? grid_.cycle_period() : grid_.time_step();
+  const StepLimits limits = Limits();
   for (const std::unique_ptr<Component>& component : components_) {
-    Status status = component->integrator->Initialize(*component->instance, 0.0, component->setup.properties, limits);
+    Status status = Status::Ok();
+    try {
+      status = component->integrator->Initialize(*component->instance, 0.0, component->setup.properties, limits);
+    } catch (const std::bad_alloc&) {
+      status = OutOfMemory(*component->info, 0.0, "while setting up");
+    }
     if (!status.ok()) {
       outcome.end = RunEnd::SolverFailed;
       outcome.failure = status.failure();
@@ -197,7 +260,12 @@ bool SimulatorManager::AdvanceAll(double t, double target, bool may_stop_early, 
     Component& component = *components_[i];
     AdvanceReport report;
     const bool early = may_stop_early && n == 0;
-    Status status = component.integrator->Advance(sync_end, early, report);
+    Status status = Status::Ok();
+    try {
+      status = component.integrator->Advance(sync_end, early, report);
+    } catch (const std::bad_alloc&) {
+      status = OutOfMemory(*component.info, t, "while stepping");
+    }
     component.statistics.steps += report.internal_steps;
     component.statistics.failures += report.rejected_steps;
     cycle_steps_[i] += report.internal_steps;

@@ -74,6 +74,11 @@ class SimulatorManager {
   std::optional<std::string> Setup(const ManagerSettings& settings, std::vector<ComponentSetup> components,
                                    std::vector<Route> routes);
 
+  // What the user should know before the run starts: AdaptiveTimeStep that
+  // has no effect, or that exchanges routed signals less often than every
+  // TimeStep (`how_to_turn_adaptive_off` completes that note). After Setup.
+  std::vector<std::string> StartNotes(const std::string& how_to_turn_adaptive_off) const;
+
   void AddObserver(SimulationObserver& observer) { observers_.push_back(&observer); }
 
   RunOutcome Run();
@@ -94,6 +99,8 @@ class SimulatorManager {
   std::optional<std::string> AddRoute(const Route& route);
   void BuildLayout();
   bool StretchesSyncSteps() const;
+  StepLimits Limits() const;
+  std::optional<std::string> CheckMinTimeSteps() const;
   bool InitializeIntegrators(RunOutcome& outcome);
   std::size_t ShortestStepper() const;
   bool AdvanceAll(double t, double target, bool may_stop_early, double& reached, RunOutcome& outcome);

@@ -13,25 +13,39 @@ ModelInstance::ModelInstance(const CompiledModel& model)
       model_(&model),
       scratch_(model.unknown_count, 0.0) {}
 
-int ModelInstance::CheckFinite(int status, const double* values) {
+namespace {
+
+// The index of the first non-finite value, or `count` when all are finite.
+std::size_t FirstNonFinite(const double* values, std::size_t count) {
+  std::size_t i = 0;
+  while (i < count && std::isfinite(values[i])) ++i;
+  return i;
+}
+
+}  // namespace
+
+int ModelInstance::CheckFinite(int status, const double* values, const double* y_now, const double* yp_now) {
   if (status != kModelOk) return status;
-  for (std::size_t i = 0; i < size(); ++i) {
-    if (!std::isfinite(values[i])) {
-      nonfinite_index_ = i;
-      return kModelNonFinite;
-    }
-  }
-  return kModelOk;
+  std::size_t index = FirstNonFinite(values, size());
+  const bool in_output = index == size();
+  if (in_output) index = FirstNonFinite(out.data(), out.size());
+  if (in_output && index == out.size()) return kModelOk;
+  nonfinite_index_ = index;
+  nonfinite_in_output_ = in_output;
+  const double value = in_output ? out[index] : values[index];
+  nonfinite_is_domain_error_ = std::isnan(value) && FirstNonFinite(y_now, size()) == size() &&
+                               (yp_now == nullptr || FirstNonFinite(yp_now, size()) == size());
+  return kModelNonFinite;
 }
 
 int ModelInstance::Rhs(double t, const double* y_now, double* ydot) {
   ++counts_.rhs;
-  return CheckFinite(model_->ode_rhs(t, y_now, p.data(), u.data(), ydot, out.data()), ydot);
+  return CheckFinite(model_->ode_rhs(t, y_now, p.data(), u.data(), ydot, out.data()), ydot, y_now, nullptr);
 }
 
 int ModelInstance::Residual(double t, const double* y_now, const double* yp_now, double* res) {
   ++counts_.rhs;
-  return CheckFinite(model_->dae_residual(t, y_now, yp_now, p.data(), u.data(), res, out.data()), res);
+  return CheckFinite(model_->dae_residual(t, y_now, yp_now, p.data(), u.data(), res, out.data()), res, y_now, yp_now);
 }
 
 int ModelInstance::OdeJacobian(double t, const double* y_now, double* jac) {

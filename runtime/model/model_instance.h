@@ -25,8 +25,9 @@ class ModelInstance {
 
   std::vector<double> p, u, y, yp, out;
 
-  // Each returns a ModelStatus; a non-finite derivative or residual is
-  // kModelNonFinite, with its index in nonfinite_index().
+  // Each returns a ModelStatus; a non-finite derivative, residual or output
+  // (Rhs and Residual compute the outputs too) is kModelNonFinite, with its
+  // index in nonfinite_index().
   int Rhs(double t, const double* y, double* ydot);
   int Residual(double t, const double* y, const double* yp, double* res);
   int OdeJacobian(double t, const double* y, double* jac);  // dense, column-major
@@ -38,14 +39,23 @@ class ModelInstance {
   int UpdateOutputs(double t);
 
   const EvaluationCounts& counts() const { return counts_; }
+  // Where the last kModelNonFinite was found: an unknown's derivative or
+  // residual, or with nonfinite_in_output() an output.
   std::size_t nonfinite_index() const { return nonfinite_index_; }
+  bool nonfinite_in_output() const { return nonfinite_in_output_; }
+  // That value was a NaN computed from finite unknowns: a function got an
+  // argument outside its domain (sqrt or log of a negative number, 0/0), which
+  // a smaller step does not cure.
+  bool nonfinite_is_domain_error() const { return nonfinite_is_domain_error_; }
 
  private:
-  int CheckFinite(int status, const double* values);
+  int CheckFinite(int status, const double* values, const double* y_now, const double* yp_now);
 
   const CompiledModel* model_;
   EvaluationCounts counts_;
   std::size_t nonfinite_index_ = 0;
+  bool nonfinite_in_output_ = false;
+  bool nonfinite_is_domain_error_ = false;
   std::vector<double> scratch_;
 };
 
