@@ -14,6 +14,9 @@ cdpm_integrator_test(integrators_dae_test dae_test.cpp)
 cdpm_integrator_test(integrators_failure_test failure_test.cpp)
 cdpm_integrator_test(integrators_failure_modes_test failure_modes_test.cpp)
 cdpm_integrator_test(integrators_registry_test registry_test.cpp)
+cdpm_integrator_test(integrators_linear_algebra_memory_test linear_algebra_memory_test.cpp)
+# It checks SundialsSupport's memory failures, so it sees the SUNDIALS headers.
+target_link_libraries(integrators_linear_algebra_memory_test PRIVATE cdpm_sundials)
 cdpm_integrator_test(integrators_stateless_test stateless_test.cpp)
 # The example's static registrar must be linked as an object, so it is compiled into the test itself.
 cdpm_integrator_test(integrators_user_algorithm_test user_algorithm_test.cpp

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <new>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -68,6 +69,46 @@ class LoggingStretcher final : public IntegrationBase {
   ModelInstance* component_ = nullptr;
   double t_ = 0;
 };
+
+// Euler steps until t = kFailAt, where an allocation inside the step fails
+// (a stepper growing its matrices); with kFailAt 0 the setup's allocation fails.
+template <int kFailAtMilliseconds>
+class AllocationFailure final : public IntegrationBase {
+ public:
+  static const AlgorithmInfo& StaticInfo() {
+    static const AlgorithmInfo info = [] {
+      AlgorithmInfo i;
+      i.name = "AllocationFailure" + std::to_string(kFailAtMilliseconds);
+      i.library = "test";
+      return i;
+    }();
+    return info;
+  }
+  const AlgorithmInfo& Info() const override { return StaticInfo(); }
+  Status Initialize(ModelInstance& component, double t0, const Properties&, const StepLimits&) override {
+    if (kFailAtMilliseconds == 0) throw std::bad_alloc();
+    component_ = &component;
+    t_ = t0;
+    return Status::Ok();
+  }
+  Status Advance(double t_end, bool, AdvanceReport& report) override {
+    if (t_end > kFailAtMilliseconds * 1e-3 + 1e-12) throw std::bad_alloc();
+    std::vector<double> ydot(component_->size());
+    component_->Rhs(t_, component_->y.data(), ydot.data());
+    for (std::size_t i = 0; i < ydot.size(); ++i) component_->y[i] += (t_end - t_) * ydot[i];
+    t_ = t_end;
+    report.time_reached = t_;
+    report.internal_steps = 1;
+    return Status::Ok();
+  }
+
+ private:
+  ModelInstance* component_ = nullptr;
+  double t_ = 0;
+};
+
+const AlgorithmRegistrar<AllocationFailure<0>> kRegisterFailingSetup{AllocationFailure<0>::StaticInfo()};
+const AlgorithmRegistrar<AllocationFailure<25>> kRegisterFailingStep{AllocationFailure<25>::StaticInfo()};
 
 const AlgorithmRegistrar<LoggingStretcher<4000>> kRegisterStretcher4000{LoggingStretcher<4000>::StaticInfo()};
 const AlgorithmRegistrar<LoggingStretcher<3000>> kRegisterStretcher3000{LoggingStretcher<3000>::StaticInfo()};
@@ -279,6 +320,70 @@ TEST(SimulatorManager, FailureStopsTheRunAndKeepsEarlierRows) {
     }
   }
   EXPECT_EQ(run.rows.ends, std::vector<RunEnd>{RunEnd::SolverFailed});
+}
+
+TEST(SimulatorManager, AllocationFailureInAStepIsOutOfMemoryAndKeepsEarlierRows) {
+  const RunResult run = Simulate(Timing(0.001, 100, 0.1), {Component("", Ramp(), "AllocationFailure25")});
+  ASSERT_EQ(run.outcome.end, RunEnd::SolverFailed);
+  EXPECT_EQ(run.outcome.failure.kind, FailureKind::OutOfMemory);
+  EXPECT_EQ(run.outcome.failure.algorithm, "AllocationFailure25");
+  EXPECT_EQ(run.outcome.failure.reason, "out of memory (while stepping)");
+  EXPECT_DOUBLE_EQ(run.outcome.failure.time, 0.025);  // the step from 0.025 to 0.026 failed
+  ASSERT_EQ(run.rows.rows.size(), 3u);                // t = 0, 0.01 and 0.02
+  EXPECT_DOUBLE_EQ(run.rows.rows.back()[1], 0.02);    // Ramp: x = t
+  EXPECT_EQ(run.rows.ends, std::vector<RunEnd>{RunEnd::SolverFailed});
+}
+
+TEST(SimulatorManager, AllocationFailureInSetupIsOutOfMemory) {
+  const RunResult run = Simulate(Timing(0.001, 100, 0.1), {Component("", Ramp(), "AllocationFailure0")});
+  ASSERT_EQ(run.outcome.end, RunEnd::SolverFailed);
+  EXPECT_EQ(run.outcome.failure.kind, FailureKind::OutOfMemory);
+  EXPECT_EQ(run.outcome.failure.reason, "out of memory (while setting up)");
+  EXPECT_EQ(run.outcome.failure.time, 0.0);
+}
+
+TEST(SimulatorManager, MinTimeStepAboveTheLargestStepIsRefusedBeforeTheRun) {
+  ComponentSetup bdf = Component("", Decay(), "CvodeBDF");
+  bdf.properties.min_time_step = 0.01;
+  EXPECT_EQ(SetupError(Timing(0.001, 100, 1), {bdf}),
+            "MinTimeStep = 0.01 s is larger than the largest step CvodeBDF may take (TimeStep = 0.001 s, as "
+            "MaxTimeStep is not set); lower it with --set MinTimeStep=0.001, or set a larger MaxTimeStep");
+  bdf.properties.max_time_step = 0.005;
+  EXPECT_EQ(SetupError(Timing(0.001, 100, 1), {bdf}),
+            "MinTimeStep = 0.01 s is larger than the largest step CvodeBDF may take (MaxTimeStep = 0.005); lower it "
+            "with --set MinTimeStep=0.005, or set a larger MaxTimeStep");
+  bdf.properties.max_time_step = 0.02;
+  EXPECT_EQ(SetupError(Timing(0.001, 100, 1), {bdf}), "");
+}
+
+TEST(SimulatorManager, StartNotesSayWhenAdaptiveTimeStepHasNoEffectOrStretchesExchange) {
+  ManagerSettings adaptive = Timing(0.001, 100, 0.05);
+  adaptive.adaptive_time_step = true;
+  {
+    SimulatorManager manager;
+    ASSERT_FALSE(manager.Setup(adaptive, {Component("", Ramp(), "RungeKutta4")}, {}));
+    const std::vector<std::string> notes = manager.StartNotes("leave out --adaptive");
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_NE(notes[0].find("AdaptiveTimeStep has no effect: the model uses RungeKutta4"), std::string::npos);
+  }
+  {
+    SimulatorManager manager;
+    // The ramp's state x feeds the integrator's input.
+    ASSERT_FALSE(manager.Setup(adaptive,
+                               {Component("ramp", Ramp(), "Stretcher4000"), Component("sum", Integrator(), "Stretcher3000")},
+                               {Route{0, Source::Unknown, 0, 1, 0}}));
+    const std::vector<std::string> notes = manager.StartNotes("leave out --adaptive");
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_NE(notes[0].find("instead of every TimeStep = 0.001 s"), std::string::npos);
+    EXPECT_NE(notes[0].find("leave out --adaptive to exchange them every TimeStep"), std::string::npos);
+  }
+  {
+    SimulatorManager manager;
+    ASSERT_FALSE(manager.Setup(Timing(0.001, 100, 0.05),
+                               {Component("ramp", Ramp(), "Stretcher4000"), Component("sum", Integrator(), "Stretcher3000")},
+                               {Route{0, Source::Unknown, 0, 1, 0}}));
+    EXPECT_TRUE(manager.StartNotes("leave out --adaptive").empty());
+  }
 }
 
 TEST(SimulatorManager, InterruptStopsAtTheNextSyncStep) {
