@@ -200,13 +200,27 @@ class ApplicationResolver {
     slot = std::move(choice);
   }
 
+  // The algorithms that have property `id`, or that have properties at all when it is not one.
+  static std::string AlgorithmsWith(std::optional<PropertyId> id) {
+    std::vector<std::string> names;
+    for (const AlgorithmInfo* info : runtime::AlgorithmRegistry::Instance().All()) {
+      if (id ? info->Accepts(*id) : !info->properties.empty()) names.push_back(info->name);
+    }
+    return id ? "it is a property of " + JoinNames(names) : "algorithms with properties: " + JoinNames(names);
+  }
+
   std::optional<ir::PropertySetting> ResolveProperty(const AlgorithmInfo& info, const ast::Setting& property) {
     std::optional<PropertyId> id = runtime::FindProperty(property.name.text);
     if (!id || !info.Accepts(*id)) {
       std::vector<std::string> accepted;
       for (PropertyId known : info.properties) accepted.emplace_back(runtime::PropertyName(known));
+      if (accepted.empty()) {
+        diagnostics_.Emit(property.name.span, DiagnosticId::AlgorithmTakesNoProperties, info.name, property.name.text,
+                          AlgorithmsWith(id));
+        return std::nullopt;
+      }
       auto builder = diagnostics_.Emit(property.name.span, DiagnosticId::PropertyNotAccepted, info.name,
-                                       property.name.text, accepted.empty() ? "none" : JoinNames(accepted));
+                                       property.name.text, JoinNames(accepted));
       std::string suggestion = BestSuggestion(property.name.text, accepted);
       if (!suggestion.empty()) builder.Note(property.name.span, DiagnosticId::NoteDidYouMean, suggestion);
       return std::nullopt;

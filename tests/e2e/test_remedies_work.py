@@ -1,0 +1,122 @@
+"""Every remedy printed for a refused or failed run is one that works: each
+case runs the failing command, reads the fix from the message, applies it
+and checks that the fixed command then succeeds (issue 14, item 14)."""
+import os
+import re
+import tempfile
+
+from e2e_support import Test
+
+test = Test()
+folder = tempfile.mkdtemp(prefix="cdpm-e2e-")
+
+
+def write_model(name, text):
+    path = os.path.join(folder, "cdpm-e2e-remedy-" + name + ".cdpm")
+    with open(path, "w") as handle:
+        handle.write(text)
+    return path
+
+
+DAE = write_model("dae", """model M {
+  state x = 1;
+  algebraic z = 0;
+  equations {
+    x.ddt = -z;
+    z.residual = z - x;
+  }
+}
+""")
+LOOP = write_model("loop", """model M {
+  state x = 1;
+  var a;
+  var b;
+  equations {
+    a = 0.5*b + x;
+    b = 0.2*a - x;
+    x.ddt = -a;
+  }
+}
+""")
+DECAY = write_model("decay", """model M {
+  state x = 1;
+  equations { x.ddt = -x; }
+}
+""")
+# x reaches 0 at t = 0.6137 with x.ddt = -1 and goes on below it: sqrt's argument leaves its domain.
+SQRT = """model M {
+  state x = 1;
+  equations { x.ddt = -1 - sqrt(x); }
+}
+"""
+MIN_STEP = write_model("min_step", """model M {
+  state x = 1;
+  equations { x.ddt = -x; }
+}
+application A {
+  TimeStep = 0.001;
+  integrator CvodeBDF { MinTimeStep = 0.01; }
+  component m : M { }
+}
+""")
+
+
+def replace_option(arguments, option, value):
+    fixed = list(arguments)
+    fixed[fixed.index(option) + 1] = value
+    return fixed
+
+
+def fixed_by_note(what, arguments, expected_code, pattern, apply):
+    """Runs `arguments`, expecting `expected_code` and a message matching `pattern`; returns the fixed run."""
+    run = test.run(*arguments)
+    test.check_code(run, expected_code, what + ": the failing run")
+    test.check(run.code < 128, what + ": no signal")
+    match = re.search(pattern, run.stderr)
+    if not test.check(match is not None, f"{what}: the remedy {pattern!r} in {run.stderr[-800:]!r}"):
+        return
+    fixed = test.run(*apply(match))
+    test.check_code(fixed, 0, f"{what}: the fixed run {apply(match)}")
+
+
+out = test.temporary_path(".csv")
+base = ["run", "--stop", "0.1", "-o", out]
+
+# A DAE given an ODE algorithm: a DAE algorithm is what works, not --solver-type ODE.
+arguments = base + [DAE, "--solver", "CvodeBDF"]
+fixed_by_note("DAE with --solver CvodeBDF", arguments, 2, r"use --solver (IDA)",
+              lambda m: replace_option(arguments, "--solver", m.group(1)))
+run = test.run(*arguments)
+test.check("--solver-type ODE" not in run.stderr, "a real DAE is not sent to --solver-type ODE")
+
+# An ODE whose loop makes it a DAE under Auto: SolverType ODE does work.
+arguments = base + [LOOP, "--solver", "CvodeBDF"]
+fixed_by_note("ODE with a loop and --solver CvodeBDF", arguments, 2, r"add (--solver-type) (ODE)",
+              lambda m: arguments + [m.group(1), m.group(2)])
+
+# An ODE given a DAE algorithm: residual form works for every ODE.
+arguments = base + [DECAY, "--solver", "IDA"]
+fixed_by_note("ODE with --solver IDA", arguments, 2, r"add (--solver-type) (DAE)",
+              lambda m: arguments + [m.group(1), m.group(2)])
+
+# A NaN from sqrt of a negative state: the remedy guards the argument, and no step size is suggested.
+for solver in ["RungeKutta4", "DormandPrince", "CvodeBDF"]:
+    broken = write_model("sqrt_" + solver, SQRT)
+    arguments = ["run", "--stop", "2", "-o", out, broken, "--solver", solver]
+    run = test.run(*arguments)
+    test.check_code(run, 3, f"{solver}: sqrt of a negative state fails")
+    test.check(re.search(r"failed at t = 0\.61", run.stderr) is not None, f"{solver}: fails where x = 0: {run.stderr!r}")
+    note = "".join(line for line in run.stderr.splitlines() if line.startswith("note: "))
+    test.check("TimeStep" not in note and "MaxNumSteps" not in note,
+               f"{solver}: no step-size or step-count remedy for a domain error: {note!r}")
+    match = re.search(r"(sqrt)\(max\(v, 0\)\)", note)
+    if test.check(match is not None, f"{solver}: the note shows how to guard the argument: {note!r}"):
+        with open(broken, "w") as handle:
+            handle.write(SQRT.replace("sqrt(x)", "sqrt(max(x, 0))"))
+        test.check_code(test.run(*arguments), 0, f"{solver}: the guarded model runs")
+
+# MinTimeStep above TimeStep is a usage error before the run, and the value it names works.
+arguments = base + [MIN_STEP]
+fixed_by_note("MinTimeStep above TimeStep", arguments, 2, r"(--set) (MinTimeStep=[0-9.e-]+)",
+              lambda m: arguments + [m.group(1), m.group(2)])
+test.finish()
