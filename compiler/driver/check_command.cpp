@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <vector>
 #include <memory>
 #include <optional>
@@ -21,6 +22,7 @@
 #include "compiler/analysis/node_names.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/driver/command.h"
+#include "compiler/driver/console.h"
 #include "compiler/ir/resolved_model.h"
 #include "compiler/sema/load_program.h"
 
@@ -139,17 +141,20 @@ CheckResult LoadAndCheck(const CheckOptions& options, SourceManager& sources, Di
 
 bool StderrWantsColor() { return isatty(STDERR_FILENO) == 1 && std::getenv("NO_COLOR") == nullptr; }
 
-void Report(const CheckOptions& options, const CheckResult& result, const DiagnosticEngine& diagnostics) {
+// False when standard output could not be written (the error is printed).
+bool Report(const CheckOptions& options, const CheckResult& result, const DiagnosticEngine& diagnostics) {
   RenderConsole(diagnostics, std::cerr, ConsoleStyle{StderrWantsColor()});
+  std::ostringstream out;
   if (options.json) {
     nlohmann::json report = {{"models", result.models}, {"diagnostics", RenderJson(diagnostics)}};
-    std::cout << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
-    return;
+    out << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+  } else {
+    for (const std::string& summary : result.summaries) {
+      out << summary;
+      if (summary.empty() || summary.back() != '\n') out << '\n';
+    }
   }
-  for (const std::string& summary : result.summaries) {
-    std::cout << summary;
-    if (summary.empty() || summary.back() != '\n') std::cout << '\n';
-  }
+  return WriteStandardOutput(out.str());
 }
 
 int RunCheck(const CheckOptions& options) {
@@ -158,13 +163,13 @@ int RunCheck(const CheckOptions& options) {
   std::string reason;
   if (!CheckReadable(options.file, reason)) {
     diagnostics.Emit(SourceSpan{}, DiagnosticId::CannotReadFile, options.file, reason);
-    Report(options, {}, diagnostics);
+    if (!Report(options, {}, diagnostics)) return kExitUsage;
     // A file that exists but is too large is bad input; one that cannot be opened is a usage error.
     std::error_code error;
     return std::filesystem::is_regular_file(options.file, error) ? kExitModelErrors : kExitUsage;
   }
   CheckResult result = LoadAndCheck(options, sources, diagnostics);
-  Report(options, result, diagnostics);
+  if (!Report(options, result, diagnostics)) return kExitUsage;
   return diagnostics.has_errors() ? kExitModelErrors : kExitSuccess;
 }
 

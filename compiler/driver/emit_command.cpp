@@ -5,9 +5,10 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -17,7 +18,9 @@
 #include "compiler/codegen/emit_native.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/driver/command.h"
+#include "compiler/driver/console.h"
 #include "compiler/sema/load_program.h"
+#include "runtime/output/replacement_file.h"
 
 namespace cdpm::driver {
 namespace {
@@ -33,8 +36,23 @@ struct EmitOptions {
 bool StderrWantsColor() { return isatty(STDERR_FILENO) == 1 && std::getenv("NO_COLOR") == nullptr; }
 
 int UsageError(const std::string& message) {
-  std::cerr << "error: " << message << '\n';
+  PrintError(message);
   return kExitUsage;
+}
+
+// The object file appears whole or not at all: a failed write leaves no truncated object.
+int WriteObject(const std::string& path, const std::string& bytes) {
+  runtime::ReplacementFile file;
+  if (std::optional<std::string> reason = file.Open(path)) return UsageError("cannot write '" + path + "': " + *reason);
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t written = write(file.fd(), bytes.data() + done, bytes.size() - done);
+    if (written < 0 && errno == EINTR) continue;
+    if (written < 0) return UsageError("cannot write '" + path + "': " + std::strerror(errno));
+    done += static_cast<std::size_t>(written);
+  }
+  if (std::optional<std::string> reason = file.Commit()) return UsageError("cannot write '" + path + "': " + *reason);
+  return kExitSuccess;
 }
 
 // The model to emit, or a usage error naming the choices.
@@ -95,15 +113,8 @@ int RunEmit(const EmitOptions& options) {
     return kExitModelErrors;
   }
   report();
-  if (options.object.empty()) {
-    std::cout << *emitted;
-    return kExitSuccess;
-  }
-  std::ofstream stream(options.object, std::ios::binary);
-  stream << *emitted;
-  stream.close();
-  if (!stream) return UsageError("cannot write '" + options.object + "'");
-  return kExitSuccess;
+  if (options.object.empty()) return WriteStandardOutput(*emitted) ? kExitSuccess : kExitUsage;
+  return WriteObject(options.object, *emitted);
 }
 
 void InstallEmit(CLI::App& app, int& exit_code) {

@@ -1,7 +1,16 @@
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <string>
 
 #include "compiler/driver/command.h"
+#include "compiler/driver/console.h"
 
 namespace cdpm::driver {
 
@@ -12,12 +21,35 @@ std::vector<CommandEntry>& CommandTable() {
 
 }  // namespace cdpm::driver
 
+namespace {
+
+// A closed standard descriptor would be taken by the next file opened (the
+// results file as fd 2 would receive the error lines), so each one closed is
+// opened on /dev/null before anything else is opened.
+void OpenClosedStandardDescriptors() {
+  for (int fd = STDIN_FILENO; fd <= STDERR_FILENO; ++fd) {
+    if (fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    const int opened = open("/dev/null", fd == STDIN_FILENO ? O_RDONLY : O_WRONLY);
+    if (opened != fd) _exit(cdpm::driver::kExitUsage);  // nothing can be reported without a descriptor
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  OpenClosedStandardDescriptors();
+  // A reader that goes away (`cdpm emit --llvm | head`) turns into EPIPE,
+  // reported as a write error, instead of killing cdpm.
+  std::signal(SIGPIPE, SIG_IGN);
+
   using namespace cdpm::driver;
   CLI::App app{"cdpm: compile, analyse and simulate .cdpm models", "cdpm"};
   app.set_version_flag("--version", std::string("cdpm ") + CDPM_VERSION);
   app.require_subcommand(1);
   app.fallthrough(false);
+  app.failure_message([](const CLI::App*, const CLI::Error& error) {
+    return "cdpm: error: " + std::string(error.what()) + "\ncdpm: note: run with --help for more information\n";
+  });
 
   int exit_code = kExitSuccess;
   std::vector<CommandEntry> commands = CommandTable();
@@ -27,8 +59,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    int code = app.exit(error, std::cout, std::cerr);
-    return code == 0 ? kExitSuccess : kExitUsage;
+    const int code = app.exit(error, std::cout, std::cerr);
+    exit_code = code == 0 ? kExitSuccess : kExitUsage;
+  }
+  // --help and --version print through std::cout: their last write is checked here.
+  if (!std::cout.flush() || std::fflush(stdout) != 0) {
+    PrintError(std::string("cannot write to standard output: ") + std::strerror(errno));
+    return kExitUsage;
   }
   return exit_code;
 }

@@ -1,6 +1,8 @@
 // `cdpm run FILE`: compile a model or an application and simulate it with the
 // SimulatorManager, writing results as CSV (docs/output.md).
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -24,6 +26,7 @@
 #include "compiler/codegen/compile_model.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/driver/command.h"
+#include "compiler/driver/console.h"
 #include "compiler/sema/load_program.h"
 #include "compiler/sema/suggest.h"
 #include "runtime/integrators/property_settings.h"
@@ -39,7 +42,8 @@ using runtime::AlgorithmInfo;
 using runtime::AlgorithmKind;
 using runtime::AlgorithmRegistry;
 
-constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as shells report it
+// A run interrupted by signal N exits with 128 + N, as shells report it.
+constexpr int kExitSignalBase = 128;
 
 struct RunOptions {
   std::string file;
@@ -64,11 +68,19 @@ struct UsageError {
   std::string message;
 };
 
+// The signal that interrupted the run, 0 until one does; then the read end of
+// g_interrupt_pipe becomes readable, to wake a real-time sleep at once.
 volatile std::sig_atomic_t g_interrupted = 0;
+int g_interrupt_pipe[2] = {-1, -1};
 
-extern "C" void OnInterrupt(int) { g_interrupted = 1; }
-
-void PrintError(const std::string& message) { std::cerr << "error: " << message << '\n'; }
+extern "C" void OnInterrupt(int signal) {
+  g_interrupted = signal;
+  if (g_interrupt_pipe[1] >= 0) {
+    const int saved_errno = errno;
+    [[maybe_unused]] const ssize_t written = write(g_interrupt_pipe[1], "!", 1);
+    errno = saved_errno;
+  }
+}
 
 bool StderrWantsColor() { return isatty(STDERR_FILENO) == 1 && std::getenv("NO_COLOR") == nullptr; }
 
@@ -404,6 +416,7 @@ runtime::ManagerSettings Timing(const RunOptions& options, const ir::Application
   settings.adaptive_time_step = options.adaptive || app.adaptive_time_step;
   settings.realtime = options.realtime;
   settings.interrupt_flag = &g_interrupted;
+  settings.interrupt_fd = g_interrupt_pipe[0];
   return settings;
 }
 
@@ -504,47 +517,58 @@ std::optional<UsageError> PlotColumns(const std::string& list, const runtime::Re
 
 // ---- Running -----------------------------------------------------------------
 
+// SIGINT, SIGTERM, SIGHUP and SIGQUIT end the run the same way: the handler
+// only records the signal; the run finishes its row, marks the results and
+// renames them into place, and cdpm exits with 128 + the signal.
+constexpr int kInterruptSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+
 class SignalHandlers {
  public:
   SignalHandlers() {
     g_interrupted = 0;
+    if (pipe2(g_interrupt_pipe, O_CLOEXEC | O_NONBLOCK) != 0) g_interrupt_pipe[0] = g_interrupt_pipe[1] = -1;
     struct sigaction action{};
-    action.sa_handler = OnInterrupt;
+    action.sa_handler = OnInterrupt;  // no SA_RESTART: a blocking call returns EINTR
     sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previous_interrupt_);
-    struct sigaction ignore{};
-    ignore.sa_handler = SIG_IGN;
-    sigemptyset(&ignore.sa_mask);
-    sigaction(SIGPIPE, &ignore, &previous_pipe_);  // a closed pipe becomes EPIPE, reported as a write error
+    for (int signal : kInterruptSignals) sigaddset(&action.sa_mask, signal);
+    for (std::size_t i = 0; i < std::size(kInterruptSignals); ++i) {
+      sigaction(kInterruptSignals[i], &action, &previous_[i]);
+    }
   }
   ~SignalHandlers() {
-    sigaction(SIGINT, &previous_interrupt_, nullptr);
-    sigaction(SIGPIPE, &previous_pipe_, nullptr);
+    for (std::size_t i = 0; i < std::size(kInterruptSignals); ++i) sigaction(kInterruptSignals[i], &previous_[i], nullptr);
+    for (int& fd : g_interrupt_pipe) {
+      if (fd >= 0) close(fd);
+      fd = -1;
+    }
   }
   SignalHandlers(const SignalHandlers&) = delete;
   SignalHandlers& operator=(const SignalHandlers&) = delete;
 
  private:
-  struct sigaction previous_interrupt_{};
-  struct sigaction previous_pipe_{};
+  struct sigaction previous_[std::size(kInterruptSignals)]{};
 };
 
 int ReportOutcome(const runtime::RunOutcome& outcome, const runtime::SimulatorManager& manager, const RunOptions& options) {
   const runtime::RunStatistics& statistics = manager.statistics();
   if (options.stats) std::cerr << runtime::FormatStatistics(statistics);
   if (statistics.realtime && statistics.not_realtime_cycles > 0) {
-    std::cerr << fmt::format("warning: NotRealTime: {} of {} cycles overran their period of {:g} s\n",
-                             statistics.not_realtime_cycles, statistics.cycles, manager.grid().cycle_period());
+    PrintWarning(fmt::format("NotRealTime: {} of {} cycles overran their period of {:g} s", statistics.not_realtime_cycles,
+                             statistics.cycles, manager.grid().cycle_period()));
   }
   switch (outcome.end) {
     case runtime::RunEnd::Completed: return kExitSuccess;
     case runtime::RunEnd::SolverFailed:
       PrintError(runtime::FailureMessage(outcome.failure));
-      if (!outcome.failure.remedy.empty()) std::cerr << "note: " << outcome.failure.remedy << '\n';
+      if (!outcome.failure.remedy.empty()) PrintNote(outcome.failure.remedy);
       return kExitSolverFailed;
     case runtime::RunEnd::Interrupted:
-      PrintError(fmt::format("interrupted at t = {:.10g}; the rows computed so far are kept", outcome.time_reached));
-      return kExitInterrupted;
+    {
+      const int signal = outcome.signal > 0 ? outcome.signal : SIGINT;
+      PrintError(fmt::format("interrupted by SIG{} at t = {:.10g}; the rows computed so far are kept",
+                             sigabbrev_np(signal), outcome.time_reached));
+      return kExitSignalBase + signal;
+    }
     case runtime::RunEnd::OutputFailed:
       PrintError(outcome.output_error);
       return kExitUsage;
@@ -558,6 +582,8 @@ int Simulate(const RunOptions& options, runtime::SimulatorManager& manager) {
     PrintError(error->message);
     return kExitUsage;
   }
+  // Installed before the results file is made, so that no signal can end cdpm and leave it half made.
+  const SignalHandlers handlers;
   runtime::OutputSink sink;
   if (!options.output.empty()) {
     if (std::optional<std::string> error = sink.Open(options.output)) {
@@ -572,7 +598,6 @@ int Simulate(const RunOptions& options, runtime::SimulatorManager& manager) {
   std::optional<runtime::PlotWriter> plot;
   if (!options.plot.empty()) manager.AddObserver(plot.emplace(options.plot, plot_columns));
 
-  const SignalHandlers handlers;
   const runtime::RunOutcome outcome = manager.Run();
   const int code = ReportOutcome(outcome, manager, options);
   if (plot && !plot->error().empty()) {
@@ -580,6 +605,61 @@ int Simulate(const RunOptions& options, runtime::SimulatorManager& manager) {
     return code == kExitSuccess ? kExitUsage : code;
   }
   return code;
+}
+
+bool HasControlCharacter(const std::string& text) {
+  return std::any_of(text.begin(), text.end(), [](char c) {
+    const unsigned char byte = static_cast<unsigned char>(c);
+    return byte < 0x20 || byte == 0x7f;
+  });
+}
+
+// What a path names, to tell whether two paths name one file: the device and
+// inode of an existing file (a symbolic or hard link, `./m.cdpm` and `m.cdpm`
+// are one file), else its canonical path.
+struct FileIdentity {
+  bool exists = false;
+  dev_t device = 0;
+  ino_t inode = 0;
+  std::string canonical;
+
+  explicit FileIdentity(const std::string& path) {
+    struct stat info{};
+    if (stat(path.c_str(), &info) == 0) {
+      exists = true;
+      device = info.st_dev;
+      inode = info.st_ino;
+      return;
+    }
+    std::error_code error;
+    canonical = std::filesystem::weakly_canonical(path, error).string();
+    if (error) canonical = path;
+  }
+  bool operator==(const FileIdentity& other) const {
+    return exists == other.exists && (exists ? device == other.device && inode == other.inode : canonical == other.canonical);
+  }
+};
+
+// -o and --plot must not name a file the run reads (the model file, one of its
+// imports) or each other; checked after loading, before anything is written.
+std::optional<UsageError> CheckOutputsAreNotInputs(const RunOptions& options, const SourceManager& sources) {
+  std::vector<std::pair<std::string, std::string>> outputs;  // (option, path)
+  if (!options.output.empty()) outputs.emplace_back("-o", options.output);
+  if (!options.plot.empty()) outputs.emplace_back("--plot", options.plot);
+  for (const auto& [option, path] : outputs) {
+    const FileIdentity output(path);
+    for (std::size_t i = 0; i < sources.file_count(); ++i) {
+      const std::string& input = sources.file(static_cast<FileId>(i)).path;
+      if (FileIdentity(input) == output) {
+        return UsageError{option + " " + Quoted(path) + " names " + (i == 0 ? "the model file " : "the imported file ") +
+                          Quoted(input) + ", which the run reads; choose another file"};
+      }
+    }
+  }
+  if (outputs.size() == 2 && FileIdentity(options.output) == FileIdentity(options.plot)) {
+    return UsageError{"-o " + Quoted(options.output) + " and --plot " + Quoted(options.plot) + " name the same file"};
+  }
+  return std::nullopt;
 }
 
 // Checks what can be checked before compiling anything: the file, the output path, the option values.
@@ -592,9 +672,14 @@ std::optional<UsageError> CheckOptionsEarly(const RunOptions& options) {
     if (std::optional<std::string> unwritable = runtime::OutputSink::CheckWritable(options.output)) return UsageError{*unwritable};
   }
   if (!options.plot.empty()) {
+    if (HasControlCharacter(options.plot)) {
+      return UsageError{"the plot file name must not contain control characters (a newline, a tab, ...)"};
+    }
     const std::string bad_name = runtime::PlotWriter::CheckFileName(options.plot);
     if (!bad_name.empty()) return UsageError{bad_name};
-    if (std::optional<std::string> unwritable = runtime::OutputSink::CheckWritable(options.plot)) return UsageError{*unwritable};
+    if (std::optional<std::string> unwritable = runtime::OutputSink::CheckWritable(options.plot, "the plot")) {
+      return UsageError{*unwritable};
+    }
   } else if (!options.plot_vars.empty()) {
     return UsageError{"--plot-vars needs --plot FILE"};
   }
@@ -617,6 +702,11 @@ int RunCommand(const RunOptions& options) {
   if (!program) {
     report_diagnostics();
     return kExitModelErrors;
+  }
+  if (std::optional<UsageError> error = CheckOutputsAreNotInputs(options, sources)) {
+    report_diagnostics();
+    PrintError(error->message);
+    return kExitUsage;
   }
   RunTarget target;
   std::optional<UsageError> usage = ChooseTarget(*program, options, target);

@@ -2,7 +2,7 @@
 // from the registry's metadata.
 
 #include <algorithm>
-#include <iostream>
+#include <sstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compiler/driver/command.h"
+#include "compiler/driver/console.h"
 #include "runtime/integrators/algorithm_table.h"
 #include "runtime/integrators/integration_base.h"
 
@@ -68,13 +69,13 @@ int PrintSolvers(bool json) {
   if (json) {
     nlohmann::json list = nlohmann::json::array();
     for (const AlgorithmInfo* info : algorithms) list.push_back(AlgorithmJson(*info));
-    std::cout << nlohmann::json{{"algorithms", list}}.dump(2) << '\n';
-    return kExitSuccess;
+    return WriteStandardOutput(nlohmann::json{{"algorithms", list}}.dump(2) + '\n') ? kExitSuccess : kExitUsage;
   }
   std::vector<std::vector<std::string>> rows = {runtime::AlgorithmTableHeader()};
   for (const AlgorithmInfo* info : algorithms) rows.push_back(runtime::AlgorithmTableRow(*info));
-  PrintTable(rows, std::cout);
-  return kExitSuccess;
+  std::ostringstream table;
+  PrintTable(rows, table);
+  return WriteStandardOutput(table.str()) ? kExitSuccess : kExitUsage;
 }
 
 void InstallSolvers(CLI::App& app, int& exit_code) {

@@ -37,6 +37,7 @@ struct RunOutcome {
   double time_reached = 0;
   IntegrationFailure failure;  // SolverFailed
   std::string output_error;    // OutputFailed: the observer's message
+  int signal = 0;              // Interrupted: the signal, when the interrupt flag held one
 };
 
 class SimulationObserver {

@@ -309,11 +309,12 @@ RunOutcome SimulatorManager::Run() {
   std::size_t cycle_index = 0;
   double t = 0;
   auto cycle_start = std::chrono::steady_clock::now();
-  RealtimePacer pacer(grid_.cycle_period());
+  RealtimePacer pacer(grid_.cycle_period(), settings_.interrupt_flag, settings_.interrupt_fd);
 
   while (k < last) {
     if (settings_.interrupt_flag != nullptr && *settings_.interrupt_flag != 0) {
       outcome.end = RunEnd::Interrupted;
+      outcome.signal = *settings_.interrupt_flag;
       break;
     }
     const std::int64_t target_k = stretch ? std::min({next_output, next_cycle, last}) : k + 1;

@@ -34,8 +34,11 @@ struct ManagerSettings {
   TimingSettings timing;
   bool adaptive_time_step = false;  // sync steps may stretch up to 1/fs
   bool realtime = false;            // pace cycles to the wall clock
-  // Set asynchronously (SIGINT); checked once per sync step.
+  // Set asynchronously to the signal's number (SIGINT, SIGTERM, ...); checked
+  // once per sync step.
   const volatile std::sig_atomic_t* interrupt_flag = nullptr;
+  // Readable once the flag is set (a self-pipe), so that a real-time sleep wakes at once; -1: none.
+  int interrupt_fd = -1;
 };
 
 // A parameter, start value or input default set before the run.

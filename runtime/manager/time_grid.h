@@ -23,16 +23,25 @@ class TimeGrid {
 
   double time_step() const { return time_step_; }
   double stop_time() const { return stop_time_; }
-  double cycle_period() const { return static_cast<double>(steps_per_cycle_) * time_step_; }
+  double cycle_period() const { return Span(steps_per_cycle_); }
   std::int64_t step_count() const { return step_count_; }       // sync steps to StopTime
   std::int64_t steps_per_cycle() const { return steps_per_cycle_; }
   std::int64_t steps_per_output() const { return steps_per_output_; }
 
-  // The end of grid step `k`: k·TimeStep, and exactly StopTime for the last.
-  double Time(std::int64_t k) const { return k >= step_count_ ? stop_time_ : static_cast<double>(k) * time_step_; }
+  // The end of grid step `k`: Span(k), and exactly StopTime for the last.
+  double Time(std::int64_t k) const { return k >= step_count_ ? stop_time_ : Span(k); }
+
+  // The length of `k` TimeSteps, computed from k (never by adding steps): the
+  // double nearest to k times TimeStep's shortest decimal (TimeStep 0.0005 is
+  // 5/10^4, and 21 steps are 105/10^4: 0.0105), so that a time prints as the
+  // short decimal it is. Computed exactly as (k·m)/10^e while k·m stays within
+  // 2^53 and e within 22; beyond that, k·TimeStep in floating point.
+  double Span(std::int64_t k) const;
 
  private:
   double time_step_ = 0;
+  std::int64_t step_digits_ = 0;  // m of TimeStep = m/10^e; 0: no such exact form
+  double step_scale_ = 1;         // 10^e
   double stop_time_ = 0;
   std::int64_t step_count_ = 0;
   std::int64_t steps_per_cycle_ = 1;

@@ -1,6 +1,7 @@
 add_library(cdpm_output
   csv_writer.cpp
   output_sink.cpp
+  replacement_file.cpp
   plot_writer.cpp
   progress_bar.cpp)
 target_link_libraries(cdpm_output PUBLIC cdpm_options cdpm_manager fmt::fmt)

@@ -1,7 +1,12 @@
 #include "runtime/output/csv_writer.h"
 
-#include <charconv>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <iterator>
+
+#include <fmt/compile.h>
+#include <fmt/format.h>
 
 namespace cdpm::runtime {
 
@@ -9,12 +14,18 @@ namespace {
 
 constexpr std::size_t kFlushBytes = 64 * 1024;
 constexpr auto kFlushInterval = std::chrono::milliseconds(100);
-constexpr int kSignificantDigits = 17;
 
 std::string ShortNumber(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.10g", value);
   return text;
+}
+
+// " by SIGTERM", or nothing when the signal is not known.
+std::string BySignal(int signal) {
+  if (signal <= 0) return {};
+  const char* name = sigabbrev_np(signal);
+  return name != nullptr ? std::string(" by SIG") + name : " by signal " + std::to_string(signal);
 }
 
 }  // namespace
@@ -27,7 +38,8 @@ std::string CsvWriter::EndNote(const RunOutcome& outcome) {
   switch (outcome.end) {
     case RunEnd::Completed: return {};
     case RunEnd::SolverFailed: return "# run failed: " + FailureMessage(outcome.failure) + "\n";
-    case RunEnd::Interrupted: return "# run interrupted at t = " + ShortNumber(outcome.time_reached) + "\n";
+    case RunEnd::Interrupted:
+      return "# run interrupted at t = " + ShortNumber(outcome.time_reached) + BySignal(outcome.signal) + "\n";
     case RunEnd::OutputFailed: return "# run stopped at t = " + ShortNumber(outcome.time_reached) + ": " + outcome.output_error + "\n";
   }
   return {};
@@ -43,15 +55,13 @@ void CsvWriter::OnStart(const ResultLayout& layout, double) {
     buffer_ += name;
   }
   buffer_ += '\n';
+  header_bytes_ = buffer_.size();
   Flush();
 }
 
-void CsvWriter::AppendNumber(double value) {
-  char text[40];
-  const std::to_chars_result end =
-      std::to_chars(text, text + sizeof text, value, std::chars_format::general, kSignificantDigits);
-  buffer_.append(text, end.ptr);
-}
+// The shortest decimal that reads back as the same double, as Python's repr
+// writes it (an exponent below 1e-4 and from 1e16).
+void CsvWriter::AppendNumber(double value) { fmt::format_to(std::back_inserter(buffer_), FMT_COMPILE("{}"), value); }
 
 bool CsvWriter::OnRow(double time) {
   if (failed_) return false;
@@ -79,10 +89,23 @@ bool CsvWriter::Flush() {
   return written;
 }
 
+// Whatever happened, the file is marked (when the disk has room for that) and renamed into place.
 bool CsvWriter::OnEnd(const RunOutcome& outcome) {
-  if (failed_) return false;
-  if (outcome.end != RunEnd::OutputFailed) buffer_ += EndNote(outcome);
-  return Flush();
+  bool written = false;
+  if (failed_) {
+    sink_.WriteNote(EndNote(outcome), header_bytes_);
+  } else {
+    buffer_ += EndNote(outcome);
+    written = Flush();
+    if (!written) {
+      RunOutcome stopped;
+      stopped.end = RunEnd::OutputFailed;
+      stopped.time_reached = outcome.time_reached;
+      stopped.output_error = sink_.error();
+      sink_.WriteNote(EndNote(stopped), header_bytes_);
+    }
+  }
+  return sink_.Finish() && written;
 }
 
 }  // namespace cdpm::runtime

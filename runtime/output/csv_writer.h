@@ -1,7 +1,8 @@
 #pragma once
 
 // The results CSV of the CLI contract: `time`, then the layout's columns; one
-// row per output instant, numbers with 17 significant digits. Rows are
+// row per output instant, each number the shortest decimal that reads back as
+// the same double. Rows are
 // buffered and flushed in batches (every 64 KiB, and at the first cycle end
 // 0.1 s after the previous flush), so a run
 // that stops keeps every finished row. A run that fails or is interrupted ends
@@ -35,7 +36,8 @@ class CsvWriter final : public SimulationObserver {
 
   OutputSink& sink_;
   const ResultLayout* layout_ = nullptr;
-  std::string buffer_;
+  std::string buffer_;  // whole rows only
+  std::size_t header_bytes_ = 0;
   std::chrono::steady_clock::time_point last_flush_;
   bool failed_ = false;
 };

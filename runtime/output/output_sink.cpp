@@ -1,68 +1,138 @@
 #include "runtime/output/output_sink.h"
 
-#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <vector>
 
 namespace cdpm::runtime {
 
 namespace {
 
-std::string Quoted(const std::string& path) { return "'" + path + "'"; }
+constexpr off_t kSearchChunk = 64 * 1024;
+constexpr int kNoteAttempts = 4;
 
-std::string DirectoryOf(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
-}
+std::string Quoted(const std::string& path) { return "'" + path + "'"; }
 
 }  // namespace
 
-OutputSink::~OutputSink() {
-  if (owns_fd_) close(fd_);
-}
-
-std::optional<std::string> OutputSink::CheckWritable(const std::string& path) {
-  const std::string cannot = "cannot write results to " + Quoted(path) + ": ";
-  if (path.empty()) return std::string("the results file name is empty");
+std::optional<std::string> OutputSink::CheckWritable(const std::string& path, const std::string& what) {
+  const std::string cannot = "cannot write " + what + " to " + Quoted(path) + ": ";
+  if (path.empty()) return "the file name for " + what + " is empty";
   struct stat info{};
-  if (stat(path.c_str(), &info) == 0) {
+  const bool exists = stat(path.c_str(), &info) == 0;
+  if (exists) {
     if (S_ISDIR(info.st_mode)) return cannot + "it is a directory";
     if (access(path.c_str(), W_OK) != 0) return cannot + std::strerror(errno);
-    return std::nullopt;
+    if (!S_ISREG(info.st_mode)) return std::nullopt;  // a device or FIFO is written in place
+  } else if (errno != ENOENT) {
+    return cannot + std::strerror(errno);
   }
-  if (errno != ENOENT) return cannot + std::strerror(errno);
+  // A file is written as a temporary file beside it, then renamed: its folder must take new files.
   const std::string directory = DirectoryOf(path);
-  if (stat(directory.c_str(), &info) != 0) return cannot + "directory " + Quoted(directory) + ": " + std::strerror(errno);
-  if (!S_ISDIR(info.st_mode)) return cannot + Quoted(directory) + " is not a directory";
+  if (stat(directory.c_str(), &info) != 0) {
+    if (errno == ENOENT) return cannot + "the folder " + Quoted(directory) + " does not exist";
+    return cannot + "the folder " + Quoted(directory) + ": " + std::strerror(errno);
+  }
+  if (!S_ISDIR(info.st_mode)) return cannot + Quoted(directory) + " is not a folder";
   if (access(directory.c_str(), W_OK | X_OK) != 0) {
-    return cannot + "directory " + Quoted(directory) + ": " + std::strerror(errno);
+    return cannot + "the folder " + Quoted(directory) + ": " + std::strerror(errno);
   }
   return std::nullopt;
 }
 
 std::optional<std::string> OutputSink::Open(const std::string& path) {
-  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return "cannot write results to " + Quoted(path) + ": " + std::strerror(errno);
-  if (owns_fd_) close(fd_);
-  fd_ = fd;
-  owns_fd_ = true;
+  if (std::optional<std::string> reason = file_.Open(path)) return "cannot write results to " + Quoted(path) + ": " + *reason;
+  fd_ = file_.fd();
+  to_file_ = true;
+  size_ = 0;
   description_ = Quoted(path);
   return std::nullopt;
 }
 
-bool OutputSink::Write(std::string_view bytes) {
-  while (!bytes.empty()) {
-    const ssize_t written = write(fd_, bytes.data(), bytes.size());
+bool OutputSink::Send(std::string_view bytes, std::size_t& sent) {
+  sent = 0;
+  while (sent < bytes.size()) {
+    const ssize_t written = write(fd_, bytes.data() + sent, bytes.size() - sent);
     if (written < 0) {
       if (errno == EINTR) continue;
       error_ = "cannot write results to " + description_ + ": " + std::strerror(errno);
       return false;
     }
-    bytes.remove_prefix(static_cast<std::size_t>(written));
+    sent += static_cast<std::size_t>(written);
+  }
+  return true;
+}
+
+void OutputSink::CutTo(off_t size) {
+  if (ftruncate(fd_, size) == 0 && lseek(fd_, size, SEEK_SET) == size) size_ = size;
+}
+
+bool OutputSink::Write(std::string_view lines) {
+  std::size_t sent = 0;
+  if (Send(lines, sent)) {
+    size_ += static_cast<off_t>(sent);
+    return true;
+  }
+  if (!file_.regular()) return false;
+  accepted_ = size_ + static_cast<off_t>(sent);
+  const std::size_t line_end = lines.substr(0, sent).find_last_of('\n');
+  CutTo(size_ + (line_end == std::string_view::npos ? 0 : static_cast<off_t>(line_end + 1)));
+  return false;
+}
+
+// The end of the last whole line that ends at or before `limit`, by reading
+// the file back; `floor` when none ends between it and `limit`.
+off_t OutputSink::LastLineEndBefore(off_t limit, off_t floor) const {
+  std::vector<char> chunk;
+  off_t end = limit;
+  while (end > floor) {
+    const off_t begin = std::max(floor, end - kSearchChunk);
+    chunk.resize(static_cast<std::size_t>(end - begin));
+    if (pread(fd_, chunk.data(), chunk.size(), begin) != static_cast<ssize_t>(chunk.size())) return floor;
+    for (std::size_t i = chunk.size(); i > 0; --i) {
+      if (chunk[i - 1] == '\n') return begin + static_cast<off_t>(i);
+    }
+    end = begin;
+  }
+  return floor;
+}
+
+bool OutputSink::WriteNote(std::string_view note, std::size_t kept) {
+  const std::string write_error = error_;
+  const off_t floor = std::min(size_, static_cast<off_t>(kept));
+  // The room the disk gave before it filled up, less the note, is where the lines must end;
+  // each further attempt gives up one more block.
+  off_t room = std::max(accepted_, size_);
+  for (int attempt = 0; attempt < kNoteAttempts; ++attempt) {
+    std::size_t sent = 0;
+    if (Send(note, sent)) {
+      size_ += static_cast<off_t>(sent);
+      error_ = write_error;
+      return true;
+    }
+    if (!file_.regular()) break;
+    CutTo(size_);
+    if (size_ <= floor) break;
+    struct stat info{};
+    const off_t block = fstat(fd_, &info) == 0 && info.st_blksize > 0 ? info.st_blksize : 4096;
+    const off_t limit = std::min(size_, room - static_cast<off_t>(note.size()) - attempt * block);
+    CutTo(LastLineEndBefore(std::max(limit, floor), floor));
+    room = std::max(room, size_);
+  }
+  error_ = write_error;
+  return false;
+}
+
+bool OutputSink::Finish() {
+  if (!to_file_) return true;
+  to_file_ = false;
+  if (std::optional<std::string> reason = file_.Commit()) {
+    if (error_.empty()) error_ = "cannot write results to " + description_ + ": " + *reason;
+    return false;
   }
   return true;
 }

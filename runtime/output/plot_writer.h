@@ -1,7 +1,10 @@
 #pragma once
 
 // `--plot FILE.svg|.png`: keeps the chosen columns of every row and, at the
-// end of the run, has gnuplot draw them against time.
+// end of the run, has gnuplot draw them against time. No path reaches the
+// gnuplot script: the script (with the rows as a datablock) is gnuplot's
+// standard input, read from an unnamed temporary file, and the plot is its
+// standard output, a ReplacementFile renamed over FILE when gnuplot succeeds.
 
 #include <cstddef>
 #include <string>
@@ -25,7 +28,7 @@ class PlotWriter final : public SimulationObserver {
   std::string error() const override { return error_; }
 
  private:
-  std::string Script(const std::string& data_path) const;
+  std::string Script() const;
 
   std::string path_;
   std::vector<std::size_t> columns_;
