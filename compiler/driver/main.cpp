@@ -24,13 +24,13 @@ std::vector<CommandEntry>& CommandTable() {
 namespace {
 
 // A closed standard descriptor would be taken by the next file opened (the
-// results file as fd 2 would receive the error lines), so each one closed is
-// opened on /dev/null before anything else is opened.
+// results file as fd 2 would receive the error lines), so each closed one is
+// opened on /dev/null before anything else is opened: read-only, so that a
+// write to a closed standard output still fails (EBADF) and is reported.
 void OpenClosedStandardDescriptors() {
   for (int fd = STDIN_FILENO; fd <= STDERR_FILENO; ++fd) {
     if (fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
-    const int opened = open("/dev/null", fd == STDIN_FILENO ? O_RDONLY : O_WRONLY);
-    if (opened != fd) _exit(cdpm::driver::kExitUsage);  // nothing can be reported without a descriptor
+    if (open("/dev/null", O_RDONLY) != fd) _exit(cdpm::driver::kExitUsage);  // nothing could be reported
   }
 }
 

@@ -632,7 +632,7 @@ struct FileIdentity {
       return;
     }
     std::error_code error;
-    canonical = std::filesystem::weakly_canonical(path, error).string();
+    canonical = std::filesystem::weakly_canonical(std::filesystem::absolute(path, error), error).string();
     if (error) canonical = path;
   }
   bool operator==(const FileIdentity& other) const {

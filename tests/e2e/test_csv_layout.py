@@ -1,5 +1,6 @@
-"""The results CSV of the CLI contract: header order, names, prefixes, 17
-significant digits, and one row per output instant from 0 to StopTime."""
+"""The results CSV of the CLI contract: header order, names, prefixes, numbers
+as the shortest decimals that read back (issue 14), and one row per output
+instant from 0 to StopTime."""
 import math
 
 from e2e_support import Test, model
@@ -15,7 +16,8 @@ if test.check_code(run, 0, "Layout model"):
     test.check(results.comments == [], "a complete run has no comment line")
     for text_row in results.text_rows:
         for text in text_row:
-            test.check("%.17g" % float(text) == text, f"{text!r} is written with %.17g")
+            shortest = repr(float(text)).removesuffix(".0")  # Python's repr is the shortest round trip
+            test.check(shortest == text, f"{text!r} is written as its shortest round-trip decimal {shortest!r}")
     for t, s, t0, t1, z, o in results.rows:
         test.check_close(s, math.exp(-t), 1e-8, f"s at t = {t}")
         test.check_close(z, 2 * s, 1e-8, f"z at t = {t}")

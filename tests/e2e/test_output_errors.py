@@ -26,9 +26,7 @@ test.check(b"Broken pipe" in stderr, f"closed pipe: reported: {stderr!r}")
 path = test.temporary_path(".csv")
 process = subprocess.Popen([test.binary, "run", model("decay.cdpm"), "--stop", "1e6", "--output-step", "0.01", "-o", path],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-deadline = time.time() + 30
-while time.time() < deadline and os.path.getsize(path) < 10000:
-    time.sleep(0.05)
+time.sleep(1.0)  # the results are written to a temporary file beside `path` until the run ends
 process.send_signal(signal.SIGINT)
 _, stderr = process.communicate(timeout=30)
 test.check(process.returncode == 130, f"SIGINT: exit code {process.returncode}, expected 130")

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -15,12 +16,6 @@ std::string ReadFile(const std::string& path) {
   std::stringstream text;
   text << file.rdbuf();
   return text.str();
-}
-
-std::string Printf17(double value) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
 }
 
 class CsvWriterTest : public ::testing::Test {
@@ -54,15 +49,18 @@ class CsvWriterTest : public ::testing::Test {
   std::string path_;
 };
 
-TEST_F(CsvWriterTest, HeaderThenRowsWithSeventeenSignificantDigits) {
+// The expected texts are Python's repr of the same doubles (the shortest decimal
+// that reads back), less the ".0" repr adds to whole numbers.
+TEST_F(CsvWriterTest, HeaderThenRowsWithTheShortestRoundTripDecimals) {
   const double third = 1.0 / 3.0;
-  const std::string text = Write({{0, 0.1, -0.0}, {0.01, third, 1e-300}, {1, 123456789012345678.0, -2.5e17}}, {});
+  const std::string text =
+      Write({{0, 0.1, -0.0}, {0.01, third, 1e-300}, {1, 123456789012345678.0, -2.5e17}, {0.0105, 1e-5, 0.0001}}, {});
   const std::string expected = "time,pend.theta,T[0]\n"
-                               "0,0.10000000000000001,-0\n"
-                               "0.01," + Printf17(third) + ",1e-300\n"
-                               "1,1.2345678901234568e+17,-2.5e+17\n";
+                               "0,0.1,-0\n"
+                               "0.01,0.3333333333333333,1e-300\n"
+                               "1,1.2345678901234568e+17,-2.5e+17\n"
+                               "0.0105,1e-05,0.0001\n";
   EXPECT_EQ(text, expected);
-  EXPECT_EQ(Printf17(0.1), "0.10000000000000001");  // the independent formatting agrees
 }
 
 TEST_F(CsvWriterTest, FailedRunEndsWithACommentNamingTheFailure) {
@@ -78,6 +76,8 @@ TEST_F(CsvWriterTest, InterruptedRunSaysSo) {
   interrupted.end = RunEnd::Interrupted;
   interrupted.time_reached = 0.5;
   EXPECT_EQ(Write({}, interrupted), "time,pend.theta,T[0]\n# run interrupted at t = 0.5\n");
+  interrupted.signal = SIGTERM;
+  EXPECT_EQ(Write({}, interrupted), "time,pend.theta,T[0]\n# run interrupted at t = 0.5 by SIGTERM\n");
 }
 
 TEST(OutputSink, ReportsAFullDevice) {
@@ -89,8 +89,10 @@ TEST(OutputSink, ReportsAFullDevice) {
 
 TEST(OutputSink, ChecksWritabilityWithoutCreatingTheFile) {
   EXPECT_EQ(OutputSink::CheckWritable("/tmp").value_or(""), "cannot write results to '/tmp': it is a directory");
-  EXPECT_NE(OutputSink::CheckWritable("/no/such/dir/out.csv").value_or("").find("No such file or directory"),
-            std::string::npos);
+  EXPECT_EQ(OutputSink::CheckWritable("/no/such/dir/out.csv").value_or(""),
+            "cannot write results to '/no/such/dir/out.csv': the folder '/no/such/dir' does not exist");
+  EXPECT_EQ(OutputSink::CheckWritable("/no/p.svg", "the plot").value_or(""),
+            "cannot write the plot to '/no/p.svg': the folder '/no' does not exist");
   const std::string fresh = "/tmp/cdpm-never-created-" + std::to_string(getpid()) + ".csv";
   EXPECT_FALSE(OutputSink::CheckWritable(fresh).has_value());
   EXPECT_NE(access(fresh.c_str(), F_OK), 0);

@@ -59,6 +59,19 @@ TEST(TimeGrid, RejectsMeaninglessSettings) {
   EXPECT_NE(GridError({1e-9, 1e9, 1e10, 0}).find("too many"), std::string::npos);
 }
 
+// The expected doubles are the decimal literals: the nearest double to k times TimeStep's decimal.
+TEST(TimeGrid, StepTimesAreTheNearestDoublesToTheDecimalProducts) {
+  const TimeGrid grid = MakeGrid({0.0005, 100, 100, 0});
+  EXPECT_EQ(grid.Time(21), 0.0105);
+  EXPECT_EQ(MakeGrid({0.001, 100, 10, 0}).Time(350), 0.35);  // 350 * 0.001 is 0.35000000000000003 in floating point
+  EXPECT_EQ(MakeGrid({0.1, 10, 10, 0}).Time(3), 0.3);
+  EXPECT_EQ(MakeGrid({0.0001, 100, 10, 0}).Time(7), 0.0007);
+  // A step with no short decimal (1/3) is multiplied in floating point.
+  const TimeGrid thirds = MakeGrid({1.0 / 3.0, 1, 10, 0});
+  EXPECT_EQ(thirds.Time(4), 4 * (1.0 / 3.0));
+  EXPECT_EQ(thirds.cycle_period(), 1.0);
+}
+
 TEST(TimeGrid, ZeroStopTimeHasNoSteps) { EXPECT_EQ(MakeGrid({0.001, 100, 0, 0}).step_count(), 0); }
 
 }  // namespace
