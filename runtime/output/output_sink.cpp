@@ -106,7 +106,7 @@ bool OutputSink::WriteNote(std::string_view note, std::size_t kept) {
   const off_t floor = std::min(size_, static_cast<off_t>(kept));
   // The room the disk gave before it filled up, less the note, is where the lines must end;
   // each further attempt gives up one more block.
-  off_t room = std::max(accepted_, size_);
+  const off_t room = std::max(accepted_, size_);
   for (int attempt = 0; attempt < kNoteAttempts; ++attempt) {
     std::size_t sent = 0;
     if (Send(note, sent)) {
@@ -121,7 +121,6 @@ bool OutputSink::WriteNote(std::string_view note, std::size_t kept) {
     const off_t block = fstat(fd_, &info) == 0 && info.st_blksize > 0 ? info.st_blksize : 4096;
     const off_t limit = std::min(size_, room - static_cast<off_t>(note.size()) - attempt * block);
     CutTo(LastLineEndBefore(std::max(limit, floor), floor));
-    room = std::max(room, size_);
   }
   error_ = write_error;
   return false;
