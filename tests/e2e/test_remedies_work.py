@@ -106,7 +106,7 @@ for solver in ["RungeKutta4", "DormandPrince", "CvodeBDF"]:
     run = test.run(*arguments)
     test.check_code(run, 3, f"{solver}: sqrt of a negative state fails")
     test.check(re.search(r"failed at t = 0\.61", run.stderr) is not None, f"{solver}: fails where x = 0: {run.stderr!r}")
-    note = "".join(line for line in run.stderr.splitlines() if line.startswith("note: "))
+    note = "".join(line for line in run.stderr.splitlines() if line.startswith("cdpm: note: "))
     test.check("TimeStep" not in note and "MaxNumSteps" not in note,
                f"{solver}: no step-size or step-count remedy for a domain error: {note!r}")
     match = re.search(r"(sqrt)\(max\(v, 0\)\)", note)
