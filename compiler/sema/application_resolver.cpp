@@ -283,6 +283,12 @@ class ApplicationResolver {
                         fmt::format("{}", max_step->value))
           .Note(max_step->span, DiagnosticId::NoteSetHere, "MaxTimeStep");
     }
+    // Without MaxTimeStep, a step is at most what the manager allows (runtime::EffectiveMaxStep).
+    const double manager_max_step = application_.adaptive_time_step ? 1.0 / application_.fs : application_.time_step;
+    if (min_step && !max_step && min_step->value > manager_max_step) {
+      diagnostics_.Emit(min_step->span, DiagnosticId::MinStepAboveManagerStep, fmt::format("{}", min_step->value),
+                        application_.adaptive_time_step ? "1/fs" : "TimeStep", fmt::format("{}", manager_max_step));
+    }
   }
 
   void ResolveComponent(const ast::Component& component) {
