@@ -35,6 +35,26 @@ TEST(RenderConsole, MatchesTheContractLayout) {
             "      |                        ^~~~~~\n");
 }
 
+// Control characters, C1 controls and stray bytes are written as escapes; UTF-8 text and tabs stay.
+TEST(EscapeControlCharacters, EscapesWhatATerminalWouldObey) {
+  EXPECT_EQ(EscapeControlCharacters("a\x1b[2J\x07" "b\tc\x7f"), "a\\x1b[2J\\x07b\tc\\x7f");
+  EXPECT_EQ(EscapeControlCharacters("\xc2\x9b \xff \xc3\xa9"), "\\xc2\\x9b \\xff \xc3\xa9");
+}
+
+// The caret stays under its token when escapes before it widen the line, and UTF-8 counts one column.
+TEST(RenderConsole, CaretFollowsEscapesAndUtf8) {
+  SourceManager sources;
+  FileId file = sources.AddFile("m.cdpm", "x = \"\x1b\xc3\xa9\" + y;\n");
+  DiagnosticEngine engine(sources);
+  engine.EmitText(SpanOf(sources, file, "y"), DiagnosticId::CannotReadFile, "unknown variable 'y'");
+  std::ostringstream out;
+  RenderConsole(engine, out);
+  EXPECT_EQ(out.str(),
+            "m.cdpm:1:13: error: unknown variable 'y'\n"
+            "    1 | x = \"\\x1b\xc3\xa9\" + y;\n"
+            "      |               ^\n");
+}
+
 TEST(RenderConsole, NotesFollowWithTheirOwnLocation) {
   SourceManager sources;
   FileId file = sources.AddFile("m.cdpm", kSource);
