@@ -29,6 +29,7 @@ namespace {
 
 struct CheckOptions {
   std::string file;
+  std::vector<std::string> import_dirs;  // -I
   std::string model;  // --model: accepted for symmetry with `run`; check checks everything
   std::string app;
   bool json = false;
@@ -133,7 +134,7 @@ CheckResult Summarize(const CheckOptions& options, const ir::Program& program, D
 }
 
 CheckResult LoadAndCheck(const CheckOptions& options, SourceManager& sources, DiagnosticEngine& diagnostics) {
-  std::optional<ir::Program> program = sema::LoadProgram(options.file, sources, diagnostics);
+  std::optional<ir::Program> program = sema::LoadProgram(options.file, sources, diagnostics, {{}, options.import_dirs});
   return program ? Summarize(options, *program, diagnostics) : CheckResult{};
 }
 
@@ -172,6 +173,7 @@ void InstallCheck(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<CheckOptions>();
   CLI::App* command = app.add_subcommand("check", "Parse, resolve and classify a file; print its diagnostics");
   command->add_option("FILE", options->file, "the .cdpm file")->required();
+  AddImportPathOption(*command, options->import_dirs);
   CLI::Option* model = command->add_option("--model", options->model, "the model to report on");
   command->add_option("--app", options->app, "the application to report on")->excludes(model);
   command->add_flag("--json", options->json, "print one JSON object with the models and diagnostics");

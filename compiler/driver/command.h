@@ -29,6 +29,14 @@ struct CommandEntry {
 
 std::vector<CommandEntry>& CommandTable();
 
+// -I DIR / --import-path DIR, repeatable: folders that imports are searched in
+// and may read from, besides the main file's folder (docs/language.md).
+inline void AddImportPathOption(CLI::App& command, std::vector<std::string>& folders) {
+  command.add_option("-I,--import-path", folders, "a folder to search for imports and allow them from; repeatable")
+      ->check(CLI::ExistingDirectory)
+      ->allow_extra_args(false);
+}
+
 struct CommandRegistrar {
   CommandRegistrar(int order, CommandInstaller install) { CommandTable().push_back({order, std::move(install)}); }
 };

@@ -24,6 +24,7 @@ namespace {
 
 struct EmitOptions {
   std::string file;
+  std::vector<std::string> import_dirs;  // -I
   std::string model;
   bool llvm = false;
   bool assembly = false;
@@ -68,7 +69,7 @@ int RunEmit(const EmitOptions& options) {
   SourceManager sources;
   DiagnosticEngine diagnostics(sources);
   auto report = [&] { RenderConsole(diagnostics, std::cerr, ConsoleStyle{StderrWantsColor()}); };
-  std::optional<ir::Program> program = sema::LoadProgram(options.file, sources, diagnostics);
+  std::optional<ir::Program> program = sema::LoadProgram(options.file, sources, diagnostics, {{}, options.import_dirs});
   if (!program) {
     report();
     return kExitModelErrors;
@@ -110,6 +111,7 @@ void InstallEmit(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<EmitOptions>();
   CLI::App* command = app.add_subcommand("emit", "Compile a model ahead of time to LLVM IR, assembly or an object file");
   command->add_option("FILE", options->file, "the .cdpm file")->required();
+  AddImportPathOption(*command, options->import_dirs);
   command->add_option("--model", options->model, "the model to compile (needed when the file has several)");
   CLI::Option* llvm = command->add_flag("--llvm", options->llvm, "print the LLVM IR");
   CLI::Option* assembly = command->add_flag("--asm", options->assembly, "print the assembly for this machine");

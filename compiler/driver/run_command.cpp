@@ -43,6 +43,7 @@ constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as shells report it
 
 struct RunOptions {
   std::string file;
+  std::vector<std::string> import_dirs;  // -I
   std::string model;
   std::string app;
   std::string solver;
@@ -612,7 +613,7 @@ int RunCommand(const RunOptions& options) {
   }
   SourceManager sources;
   DiagnosticEngine diagnostics(sources);
-  std::optional<ir::Program> program = sema::LoadProgram(options.file, sources, diagnostics);
+  std::optional<ir::Program> program = sema::LoadProgram(options.file, sources, diagnostics, {{}, options.import_dirs});
   auto report_diagnostics = [&] { RenderConsole(diagnostics, std::cerr, ConsoleStyle{StderrWantsColor()}); };
   if (!program) {
     report_diagnostics();
@@ -665,6 +666,7 @@ void InstallRun(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* command = app.add_subcommand("run", "Compile and simulate a model or an application; write CSV results");
   command->add_option("FILE", options->file, "the .cdpm file")->required();
+  AddImportPathOption(*command, options->import_dirs);
   CLI::Option* model = command->add_option("--model", options->model, "the model to run in the default application");
   command->add_option("--app", options->app, "the application to run")->excludes(model);
   command->add_option("--solver", options->solver, "the ODE or DAE algorithm (by its kind), overriding the application's");

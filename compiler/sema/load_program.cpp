@@ -1,15 +1,18 @@
 #include "compiler/sema/load_program.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <unordered_map>
 #include <vector>
 
 #include "compiler/parse/parser.h"
+#include "compiler/parse/utf8.h"
 #include "compiler/sema/limits.h"
 #include "compiler/sema/resolve_program.h"
 
@@ -28,18 +31,58 @@ std::string DefaultStdlibDir(const LoadOptions& options) {
 
 bool IsStdlibPath(std::string_view path) { return path.substr(0, 4) == "std/"; }
 
+bool HasCdpmExtension(std::string_view path) {
+  constexpr std::string_view kExtension = ".cdpm";
+  return path.size() > kExtension.size() && path.substr(path.size() - kExtension.size()) == kExtension;
+}
+
 constexpr std::string_view kTooLarge = "the file is larger than the 64 MiB limit for source files";
 
 enum class LoadState : std::uint8_t { Loading, Loaded };
+
+// The absolute path with every symbolic link followed (as far as it exists).
+fs::path Canonical(const fs::path& path) {
+  std::error_code error;
+  fs::path absolute = fs::absolute(path, error);
+  if (error) return path.lexically_normal();
+  fs::path canonical = fs::weakly_canonical(absolute, error);
+  return error ? absolute.lexically_normal() : canonical;
+}
+
+// Whether `path` is `folder` or lies below it; both canonical.
+bool IsUnder(const fs::path& path, const fs::path& folder) {
+  auto [folder_end, path_at] = std::mismatch(folder.begin(), folder.end(), path.begin(), path.end());
+  if (folder_end == folder.end()) return true;
+  // A folder path that ends in a separator has one empty last element.
+  return std::next(folder_end) == folder.end() && folder_end->empty();
+}
+
+// Where an import may read: the main file's folder tree, the -I folders and the stdlib.
+struct ImportFolders {
+  fs::path main;
+  std::vector<fs::path> extra;  // -I, in search order
+  fs::path stdlib;
+
+  bool Allows(const fs::path& canonical) const {
+    if (IsUnder(canonical, main) || IsUnder(canonical, stdlib)) return true;
+    return std::any_of(extra.begin(), extra.end(), [&](const fs::path& folder) { return IsUnder(canonical, folder); });
+  }
+};
+
+// The file an import names.
+struct ResolvedImport {
+  std::string path;  // as shown in diagnostics (lexically normal)
+  fs::path canonical;
+};
 
 // Loads a file and, depth first, everything it imports. Each file is parsed
 // once, however many times it is imported.
 class ProgramLoader {
  public:
-  ProgramLoader(SourceManager& sources, DiagnosticEngine& diagnostics, std::string stdlib_dir)
-      : sources_(sources), diagnostics_(diagnostics), stdlib_dir_(std::move(stdlib_dir)) {}
+  ProgramLoader(SourceManager& sources, DiagnosticEngine& diagnostics, ImportFolders folders)
+      : sources_(sources), diagnostics_(diagnostics), folders_(std::move(folders)) {}
 
-  void LoadMain(const std::string& path) { Load(path, nullptr); }
+  void LoadMain(const std::string& path) { Load(path, Canonical(path), nullptr); }
 
   std::vector<SourceModule> modules() const {
     std::vector<SourceModule> modules;
@@ -49,30 +92,103 @@ class ProgramLoader {
 
  private:
   // `import` is null for the main file.
-  void Load(const std::string& path, const ast::Import* import) {
+  void Load(const std::string& path, const fs::path& canonical, const ast::Import* import) {
     SourceSpan import_span = import ? import->span : SourceSpan{};
-    std::error_code error;
-    fs::path canonical = fs::weakly_canonical(fs::path(path), error);
-    std::string key = error ? path : canonical.string();
+    std::string key = canonical.string();
     if (auto it = states_.find(key); it != states_.end()) {
       if (it->second == LoadState::Loading) ReportCycle(key, import_span);
       return;
     }
     std::optional<std::string> text = Read(path, import);
     if (!text) return;
+    if (import && !IsText(*text, path, import_span)) return;
     states_.emplace(key, LoadState::Loading);
     path_.push_back({key, path});
     FileId file = sources_.AddFile(path, std::move(*text));
     modules_.push_back(parse::Parse(sources_, file, diagnostics_));
     const ast::Module& module = modules_.back();
-    for (const ast::Import& import : module.imports) Load(Resolve(path, import.path), &import);
+    for (const ast::Import& import : module.imports) {
+      if (std::optional<ResolvedImport> resolved = Resolve(path, import)) Load(resolved->path, resolved->canonical, &import);
+    }
     path_.pop_back();
     states_[key] = LoadState::Loaded;
   }
 
-  std::string Resolve(const std::string& importer, const std::string& imported) const {
-    if (IsStdlibPath(imported)) return (fs::path(stdlib_dir_) / imported).lexically_normal().string();
-    return (fs::path(importer).parent_path() / imported).lexically_normal().string();
+  // As a C compiler looks for #include "...": relative to the importing file,
+  // then below each -I folder in order; "std/..." in the stdlib. A file found
+  // outside the folders imports may read is refused, never read.
+  std::optional<ResolvedImport> Resolve(const std::string& importer, const ast::Import& import) {
+    const std::string& imported = import.path;
+    fs::path imported_path(imported);
+    std::error_code error;
+    if (IsStdlibPath(imported)) {
+      fs::path path = (folders_.stdlib / imported).lexically_normal();
+      fs::path canonical = Canonical(path);
+      if (!IsUnder(canonical, folders_.stdlib)) {
+        diagnostics_.Emit(import.span, DiagnosticId::ImportOutsideStdlib, imported, folders_.stdlib.string());
+        return std::nullopt;
+      }
+      return CheckExtension(import, {path.string(), canonical});
+    }
+    if (imported_path.is_absolute()) {
+      fs::path path = imported_path.lexically_normal();
+      fs::path canonical = Canonical(path);
+      if (!folders_.Allows(canonical)) {
+        EmitOutsideFolders(import, path, canonical);
+        return std::nullopt;
+      }
+      return CheckExtension(import, {path.string(), canonical});
+    }
+    if (!HasCdpmExtension(imported)) return CheckExtension(import, {});
+    std::vector<fs::path> candidates = {(fs::path(importer).parent_path() / imported_path).lexically_normal()};
+    for (const fs::path& folder : folders_.extra) candidates.push_back((folder / imported_path).lexically_normal());
+    std::optional<ResolvedImport> refused;
+    for (const fs::path& candidate : candidates) {
+      fs::path canonical = Canonical(candidate);
+      if (!folders_.Allows(canonical)) {
+        if (!refused) refused = ResolvedImport{candidate.string(), canonical};
+        continue;
+      }
+      if (fs::exists(candidate, error)) return CheckExtension(import, {candidate.string(), canonical});
+    }
+    if (refused) {
+      EmitOutsideFolders(import, refused->path, refused->canonical);
+      return std::nullopt;
+    }
+    std::string looked_for = candidates[0].string();
+    for (std::size_t i = 1; i < candidates.size(); ++i) looked_for += "', '" + candidates[i].string();
+    diagnostics_.Emit(import.span, DiagnosticId::ImportNotFound, imported, looked_for);
+    return std::nullopt;
+  }
+
+  // The folder to add with -I is named as the import spells it, or where the
+  // symbolic link that leads out points.
+  void EmitOutsideFolders(const ast::Import& import, const fs::path& path, const fs::path& canonical) {
+    std::error_code error;
+    bool through_link = canonical != fs::absolute(path, error).lexically_normal();
+    std::string link = through_link ? fmt::format(": it leads to '{}'", canonical.string()) : "";
+    fs::path folder = (through_link ? canonical : path).parent_path();
+    diagnostics_.Emit(import.span, DiagnosticId::ImportOutsideFolders, import.path, link,
+                      folder.empty() ? "." : folder.string());
+  }
+
+  std::optional<ResolvedImport> CheckExtension(const ast::Import& import, ResolvedImport resolved) {
+    if (HasCdpmExtension(import.path)) return resolved;
+    diagnostics_.Emit(import.span, DiagnosticId::ImportNotCdpmFile, import.path);
+    return std::nullopt;
+  }
+
+  // An imported file must be UTF-8 text without NUL bytes; one that is not is
+  // refused before it is parsed, so that none of its bytes is ever quoted.
+  bool IsText(const std::string& text, const std::string& path, SourceSpan import_span) {
+    const char* begin = text.data();
+    const char* end = begin + text.size();
+    const char* nul = std::find(begin, end, '\0');
+    const char* invalid = parse::FindInvalidUtf8(begin, nul);
+    if (invalid == end) return true;
+    std::string_view what = invalid == nul ? "a NUL byte" : "a byte that is not UTF-8";
+    diagnostics_.Emit(import_span, DiagnosticId::ImportNotText, path, what, invalid - begin);
+    return false;
   }
 
   std::optional<std::string> Read(const std::string& path, const ast::Import* import) {
@@ -128,7 +244,7 @@ class ProgramLoader {
 
   SourceManager& sources_;
   DiagnosticEngine& diagnostics_;
-  std::string stdlib_dir_;
+  ImportFolders folders_;
   std::deque<ast::Module> modules_;  // a deque keeps modules in place while more are loaded
   std::unordered_map<std::string, LoadState> states_;
   std::vector<OpenFile> path_;
@@ -138,7 +254,9 @@ class ProgramLoader {
 
 std::optional<ir::Program> LoadProgram(const std::string& path, SourceManager& sources, DiagnosticEngine& diagnostics,
                                        const LoadOptions& options) {
-  ProgramLoader loader(sources, diagnostics, DefaultStdlibDir(options));
+  ImportFolders folders{Canonical(fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path()), {}, Canonical(DefaultStdlibDir(options))};
+  for (const std::string& folder : options.import_dirs) folders.extra.push_back(Canonical(folder));
+  ProgramLoader loader(sources, diagnostics, std::move(folders));
   loader.LoadMain(path);
   std::vector<SourceModule> modules = loader.modules();
   // After syntax or file errors the modules are partial: resolving them
