@@ -58,6 +58,32 @@ SizeEstimate EstimateSizes(std::string_view text) {
   return estimate;
 }
 
+std::string_view WordIn(const char* begin, const char* end) {
+  const char* p = begin;
+  while (p < end && IsIdentifierChar(*p)) ++p;
+  return std::string_view(begin, static_cast<std::size_t>(p - begin));
+}
+
+// Whether the text after a word opens an argument list.
+bool IsCall(const char* after_word, const char* end) {
+  while (after_word < end && (*after_word == ' ' || *after_word == '\t')) ++after_word;
+  return after_word < end && *after_word == '(';
+}
+
+// The word 'if', 'then' or 'else' of an 'if ... then ... else' that someone
+// wrote for a conditional, when a syntax error at `where` comes from one: the
+// error is at 'then', just after 'if' (which the grammar read as a name), or
+// in an item that begins with 'else'; nullptr otherwise.
+const char* IfThenElseWord(const char* item_begin, const char* where, const char* end) {
+  if (WordIn(where, end) == "then") return where;
+  if (WordIn(item_begin, end) == "else") return item_begin;
+  const char* previous_end = PreviousTokenEnd(item_begin, where);
+  const char* previous = previous_end;
+  while (previous > item_begin && IsIdentifierChar(previous[-1])) --previous;
+  bool is_if = previous_end != where && WordIn(previous, previous_end) == "if";
+  return is_if ? previous : nullptr;
+}
+
 }  // namespace
 
 std::string WordAt(const char* where, const char* end) {
@@ -101,6 +127,21 @@ void ModuleBuilder::ReportSyntaxFailure(const SyntaxFailure& failure, const char
   const char* where = failure.where;
   DiagnosticId id = failure.id;
   std::string argument = failure.argument;
+  // Words from other modelling languages, used as there: say what cdpm writes instead.
+  if (id == DiagnosticId::ReservedWordAsName && argument == "der" && IsCall(where + 3, end)) {
+    id = DiagnosticId::DerIsReserved;
+  }
+  if (id == DiagnosticId::ReservedWordAsName && argument == "when" && where == item_begin) {
+    id = DiagnosticId::WhenIsReserved;
+  }
+  const char* if_then_else = IfThenElseWord(item_begin, where, end);
+  if (if_then_else != nullptr) {
+    // The 'else' after an 'if ... then' already reported says nothing new.
+    if (last_error_id_ == DiagnosticId::NoIfThenElse && WordIn(if_then_else, end) == "else") return;
+    id = DiagnosticId::NoIfThenElse;
+    where = if_then_else;
+  }
+  last_error_id_ = id;
   SourceSpan span;
   if (where < end && IsInvalidSourceByte(*where) && id != DiagnosticId::UnterminatedString &&
       id != DiagnosticId::InvalidEscape) {
@@ -108,7 +149,7 @@ void ModuleBuilder::ReportSyntaxFailure(const SyntaxFailure& failure, const char
     argument = DescribeCharacter(where, end);
     std::size_t length = std::max<std::size_t>(1, Utf8SequenceLength(where, end));
     span = Span(where, where + length);
-  } else if (failure.at_previous_token_end) {
+  } else if (failure.at_previous_token_end && if_then_else == nullptr) {
     const char* after = PreviousTokenEnd(item_begin, where);
     span = Span(after, after);
   } else {

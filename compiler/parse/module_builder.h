@@ -193,6 +193,7 @@ class ModuleBuilder {
   std::size_t depth_ = 0;
   const char* opening_ = nullptr;
   std::uint32_t last_error_offset_ = UINT32_MAX;
+  DiagnosticId last_error_id_ = DiagnosticId::ExpectedExpression;
 
   std::vector<ast::ExprId> operands_;
   std::vector<std::size_t> call_marks_;
