@@ -35,6 +35,7 @@ namespace {
 
 struct CheckOptions {
   std::string file;
+  std::vector<std::string> import_dirs;  // -I
   std::string model;  // --model: report on this model only
   std::string app;    // --app: report on this application and its components' models
   bool json = false;
@@ -284,7 +285,7 @@ CheckResult Summarize(const CheckOptions& options, const ir::Program& program, D
 }
 
 CheckResult LoadAndCheck(const CheckOptions& options, SourceManager& sources, DiagnosticEngine& diagnostics) {
-  std::optional<ir::Program> program = sema::LoadProgram(options.file, sources, diagnostics);
+  std::optional<ir::Program> program = sema::LoadProgram(options.file, sources, diagnostics, {{}, options.import_dirs});
   return program ? Summarize(options, *program, diagnostics) : CheckResult{};
 }
 
@@ -332,6 +333,7 @@ void InstallCheck(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<CheckOptions>();
   CLI::App* command = app.add_subcommand("check", "Parse, resolve and classify a file; print its diagnostics");
   command->add_option("FILE", options->file, "the .cdpm file")->required();
+  AddImportPathOption(*command, options->import_dirs);
   CLI::Option* model = command->add_option("--model", options->model, "report on this model only");
   command->add_option("--app", options->app, "report on this application and the models of its components")->excludes(model);
   command->add_flag("--json", options->json, "print one JSON object with the models and diagnostics");

@@ -49,7 +49,7 @@ SQRT = """model M {
   equations { x.ddt = -1 - sqrt(x); }
 }
 """
-MIN_STEP = write_model("min_step", """model M {
+MIN_STEP_IN_FILE = """model M {
   state x = 1;
   equations { x.ddt = -x; }
 }
@@ -58,7 +58,8 @@ application A {
   integrator CvodeBDF { MinTimeStep = 0.01; }
   component m : M { }
 }
-""")
+"""
+MIN_STEP = write_model("min_step", MIN_STEP_IN_FILE)
 
 
 def replace_option(arguments, option, value):
@@ -115,8 +116,16 @@ for solver in ["RungeKutta4", "DormandPrince", "CvodeBDF"]:
             handle.write(SQRT.replace("sqrt(x)", "sqrt(max(x, 0))"))
         test.check_code(test.run(*arguments), 0, f"{solver}: the guarded model runs")
 
-# MinTimeStep above TimeStep is a usage error before the run, and the value it names works.
-arguments = base + [MIN_STEP]
+# MinTimeStep above TimeStep: from --set, a usage error before the run whose
+# suggested value works; in the file, an error there whose remedy (lower
+# MinTimeStep, or set a larger MaxTimeStep) works either way.
+arguments = base + [DECAY, "--solver", "CvodeBDF", "--set", "MinTimeStep=0.01"]
 fixed_by_note("MinTimeStep above TimeStep", arguments, 2, r"(--set) (MinTimeStep=[0-9.e-]+)",
               lambda m: arguments + [m.group(1), m.group(2)])
+run = test.run(*base, MIN_STEP)
+test.check_code(run, 1, "MinTimeStep above TimeStep in the file")
+test.check("lower MinTimeStep, or set a larger MaxTimeStep" in run.stderr, f"the file's remedy: {run.stderr!r}")
+for fixed_text in (MIN_STEP_IN_FILE.replace("MinTimeStep = 0.01;", "MinTimeStep = 0.001;"),
+                   MIN_STEP_IN_FILE.replace("MinTimeStep = 0.01;", "MinTimeStep = 0.01; MaxTimeStep = 0.1;")):
+    test.check_code(test.run(*base, write_model("min_step_fixed", fixed_text)), 0, f"fixed in the file: {fixed_text!r}")
 test.finish()
