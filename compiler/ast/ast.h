@@ -192,8 +192,16 @@ struct Application {
   SourceSpan span;
 };
 
+// Text the parser skipped after a syntax error: what it would have declared
+// or defined is unknown, so names in it may be missing from the module.
+struct SyntaxGap {
+  SourceSpan span;
+  bool top_level = false;  // a whole model, function, application or import
+};
+
 struct Module {
   FileId file = kNoFile;
+  std::vector<SyntaxGap> syntax_gaps;
   std::vector<Expr> exprs;
   // The iterator of each reduction, kept out of Expr since no other node needs one.
   std::vector<Identifier> reduction_iterators;

@@ -101,8 +101,23 @@ ModuleBuilder::ModuleBuilder(std::string_view text, FileId file, DiagnosticEngin
 }
 
 ModuleBuilder::Checkpoint ModuleBuilder::Save() const {
-  return {operands_.size(),  call_marks_.size(), unary_marks_.size(),  prefix_operators_.size(), reductions_.size(),
-          loops_.size(),     loop_begins_.size(), open_braces_.size(), setting_target_};
+  const ast::Model* model = module_.models.empty() ? nullptr : &module_.models.back();
+  const ast::Application* application = module_.applications.empty() ? nullptr : &module_.applications.back();
+  return {operands_.size(),
+          call_marks_.size(),
+          unary_marks_.size(),
+          prefix_operators_.size(),
+          reductions_.size(),
+          loops_.size(),
+          loop_begins_.size(),
+          open_braces_.size(),
+          setting_target_,
+          module_.models.size(),
+          module_.applications.size(),
+          model ? model->declarations.size() : 0,
+          application ? application->integrators.size() : 0,
+          application ? application->components.size() : 0,
+          application ? application->connects.size() : 0};
 }
 
 void ModuleBuilder::Restore(const Checkpoint& checkpoint) {
@@ -115,6 +130,19 @@ void ModuleBuilder::Restore(const Checkpoint& checkpoint) {
   loop_begins_.resize(checkpoint.loop_begins);
   open_braces_.resize(checkpoint.open_braces);
   setting_target_ = checkpoint.setting_target;
+  // Parts only grow while a statement is parsed, so shrinking to the saved
+  // counts drops what the failed one added. A failed top-level item stays,
+  // for the parser's tests: resolution stops at one (SkippedText).
+  if (!module_.models.empty() && module_.models.size() == checkpoint.models) {
+    std::vector<ast::Declaration>& declarations = module_.models.back().declarations;
+    if (declarations.size() > checkpoint.declarations) declarations.resize(checkpoint.declarations);
+  }
+  if (!module_.applications.empty() && module_.applications.size() == checkpoint.applications) {
+    ast::Application& application = module_.applications.back();
+    if (application.integrators.size() > checkpoint.integrators) application.integrators.resize(checkpoint.integrators);
+    if (application.components.size() > checkpoint.components) application.components.resize(checkpoint.components);
+    if (application.connects.size() > checkpoint.connects) application.connects.resize(checkpoint.connects);
+  }
 }
 
 void ModuleBuilder::ReportSyntaxFailure(const SyntaxFailure& failure, const char* item_begin) {
@@ -162,7 +190,10 @@ void ModuleBuilder::ReportSyntaxFailure(const SyntaxFailure& failure, const char
   }
 }
 
-void ModuleBuilder::ReportUnrecovered(const SyntaxFailure& failure) { ReportSyntaxFailure(failure, failure.where); }
+void ModuleBuilder::ReportUnrecovered(const SyntaxFailure& failure) {
+  ReportSyntaxFailure(failure, failure.where);
+  module_.syntax_gaps.push_back({Span(failure.where, text_.data() + text_.size()), /*top_level=*/true});
+}
 
 void ModuleBuilder::CheckUtf8(const char* begin, const char* end) {
   const char* invalid = FindInvalidUtf8(begin, end);

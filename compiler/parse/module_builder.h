@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <string_view>
 #include <vector>
 
@@ -39,6 +40,7 @@ class ModuleBuilder {
       // Past the error limit nothing more would be shown, so stop.
       const char* resume = diagnostics_.limit_reached() ? in.end()
                                                         : SkipAfterError(failure.where, item_begin, in.end(), Sync{});
+      module_.syntax_gaps.push_back({Span(item_begin, resume), std::is_same_v<Sync, grammar::sync_top_level>});
       in.restart();
       in.bump(static_cast<std::size_t>(resume - in.begin()));
       // Items begin at a token, so skip the trivia before the next one.
@@ -140,10 +142,13 @@ class ModuleBuilder {
  private:
   enum class SettingTarget : std::uint8_t { Application, Integrator, Component };
 
-  // Stack heights restored after an error, so that a failed item leaves no half-built parts behind.
+  // Stack heights and part counts restored after an error, so that a failed
+  // statement leaves no half-built parts behind: a declaration, a component,
+  // an integrator block or a connection.
   struct Checkpoint {
     std::size_t operands, call_marks, unary_marks, prefix_operators, reductions, loops, loop_begins, open_braces;
     SettingTarget setting_target;
+    std::size_t models, applications, declarations, integrators, components, connects;
   };
 
   struct PrefixOperator {

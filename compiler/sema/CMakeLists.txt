@@ -2,6 +2,7 @@ add_library(cdpm_sema
   application_resolver.cpp
   builtins.cpp
   expr_lowering.cpp
+  follow_on_errors.cpp
   function_checks.cpp
   global_scope.cpp
   load_program.cpp

@@ -13,6 +13,7 @@
 
 #include "compiler/parse/parser.h"
 #include "compiler/parse/utf8.h"
+#include "compiler/sema/follow_on_errors.h"
 #include "compiler/sema/limits.h"
 #include "compiler/sema/resolve_program.h"
 
@@ -84,6 +85,9 @@ class ProgramLoader {
 
   void LoadMain(const std::string& path) { Load(path, Canonical(path), nullptr); }
 
+  // Whether a file could not be found, read or imported (errors besides syntax errors).
+  bool failed_to_load() const { return diagnostics_.error_count() > syntax_errors_; }
+
   std::vector<SourceModule> modules() const {
     std::vector<SourceModule> modules;
     for (std::size_t i = 0; i < modules_.size(); ++i) modules.push_back({&modules_[i], i == 0});
@@ -105,7 +109,9 @@ class ProgramLoader {
     states_.emplace(key, LoadState::Loading);
     path_.push_back({key, path});
     FileId file = sources_.AddFile(path, std::move(*text));
+    const std::size_t errors_before = diagnostics_.error_count();
     modules_.push_back(parse::Parse(sources_, file, diagnostics_));
+    syntax_errors_ += diagnostics_.error_count() - errors_before;
     const ast::Module& module = modules_.back();
     for (const ast::Import& import : module.imports) {
       if (std::optional<ResolvedImport> resolved = Resolve(path, import)) Load(resolved->path, resolved->canonical, &import);
@@ -248,7 +254,20 @@ class ProgramLoader {
   std::deque<ast::Module> modules_;  // a deque keeps modules in place while more are loaded
   std::unordered_map<std::string, LoadState> states_;
   std::vector<OpenFile> path_;
+  std::size_t syntax_errors_ = 0;
 };
+
+// Resolves modules with syntax errors and passes on what the skipped text does not explain.
+void ReportErrorsAfterSyntaxErrors(const std::vector<SourceModule>& modules, const SkippedText& skipped,
+                                   DiagnosticEngine& diagnostics) {
+  DiagnosticEngine resolution(diagnostics.sources());
+  ResolveProgram(modules, resolution);
+  for (const Diagnostic& diagnostic : resolution.diagnostics()) {
+    if (diagnostic.id == DiagnosticId::TooManyErrors || skipped.Explains(diagnostic)) continue;
+    DiagnosticBuilder passed = diagnostics.EmitText(diagnostic.span, diagnostic.id, diagnostic.message);
+    for (const DiagnosticNote& note : diagnostic.notes) passed.NoteText(note.span, note.message);
+  }
+}
 
 }  // namespace
 
@@ -259,9 +278,15 @@ std::optional<ir::Program> LoadProgram(const std::string& path, SourceManager& s
   ProgramLoader loader(sources, diagnostics, std::move(folders));
   loader.LoadMain(path);
   std::vector<SourceModule> modules = loader.modules();
-  // After syntax or file errors the modules are partial: resolving them
-  // would mostly report the gaps the parser already explained.
-  if (modules.empty() || diagnostics.has_errors()) return std::nullopt;
+  if (modules.empty()) return std::nullopt;
+  if (diagnostics.has_errors()) {
+    // A file that could not be read, or a whole item the parser skipped,
+    // leaves too much unknown to resolve the rest usefully.
+    const SkippedText skipped(sources, modules);
+    if (loader.failed_to_load() || skipped.skipped_top_level_item()) return std::nullopt;
+    ReportErrorsAfterSyntaxErrors(modules, skipped, diagnostics);
+    return std::nullopt;
+  }
   ir::Program program = ResolveProgram(modules, diagnostics);
   if (diagnostics.has_errors()) return std::nullopt;
   return program;
