@@ -23,4 +23,10 @@ DiagnosticBuilder DiagnosticEngine::EmitText(SourceSpan span, DiagnosticId id, s
   return DiagnosticBuilder(diagnostics_, diagnostics_.size() - 1);
 }
 
+DiagnosticBuilder DiagnosticEngine::PassOn(const Diagnostic& diagnostic) {
+  DiagnosticBuilder passed = EmitText(diagnostic.span, diagnostic.id, diagnostic.message);
+  for (const DiagnosticNote& note : diagnostic.notes) passed.NoteText(note.span, note.message);
+  return passed;
+}
+
 }  // namespace cdpm

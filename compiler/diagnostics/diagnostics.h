@@ -55,6 +55,8 @@ class DiagnosticEngine {
     return EmitText(span, id, Format(id, std::forward<Args>(args)...));
   }
   DiagnosticBuilder EmitText(SourceSpan span, DiagnosticId id, std::string message);
+  // A diagnostic another engine collected, with its notes, under this engine's error limit.
+  DiagnosticBuilder PassOn(const Diagnostic& diagnostic);
 
   template <typename... Args>
   static std::string Format(DiagnosticId id, Args&&... args) {

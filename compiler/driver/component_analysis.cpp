@@ -10,8 +10,7 @@ std::optional<analysis::AnalysedModel> AnalyseComponent(const ir::ResolvedModel&
   for (const Diagnostic& diagnostic : analysis_diagnostics.diagnostics()) {
     const bool error = diagnostic.severity == Severity::Error;
     if (!error && pass_on == PassOn::ErrorsOnly) continue;
-    DiagnosticBuilder passed = diagnostics.EmitText(diagnostic.span, diagnostic.id, diagnostic.message);
-    for (const DiagnosticNote& note : diagnostic.notes) passed.NoteText(note.span, note.message);
+    DiagnosticBuilder passed = diagnostics.PassOn(diagnostic);
     if (error && solver_type_span.valid()) {
       passed.Note(solver_type_span, DiagnosticId::NoteComponentSolverType, analysis::SolverTypeName(solver_type));
     }

@@ -263,9 +263,7 @@ void ReportErrorsAfterSyntaxErrors(const std::vector<SourceModule>& modules, con
   DiagnosticEngine resolution(diagnostics.sources());
   ResolveProgram(modules, resolution);
   for (const Diagnostic& diagnostic : resolution.diagnostics()) {
-    if (diagnostic.id == DiagnosticId::TooManyErrors || skipped.Explains(diagnostic)) continue;
-    DiagnosticBuilder passed = diagnostics.EmitText(diagnostic.span, diagnostic.id, diagnostic.message);
-    for (const DiagnosticNote& note : diagnostic.notes) passed.NoteText(note.span, note.message);
+    if (diagnostic.id != DiagnosticId::TooManyErrors && !skipped.Explains(diagnostic)) diagnostics.PassOn(diagnostic);
   }
 }
 
