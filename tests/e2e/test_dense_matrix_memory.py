@@ -4,6 +4,7 @@ matrices cannot fit is refused before it is compiled, with a usage error
 naming the bytes, never by a signal; the suggested CvodeBDF then runs it
 (issue 14, item 4)."""
 import os
+import sys
 import re
 import tempfile
 import resource
@@ -46,9 +47,14 @@ big = array_model(200000)
 check_refused("200,000 states", test.run("run", big, "--solver", "Rosenbrock4", "--stop", "0.01", "-o", out,
                                          timeout=300), 200000)
 
+# A model that fits is not refused: 100 states on Rosenbrock4.
+test.check_code(test.run("run", array_model(100), "--solver", "Rosenbrock4", "--stop", "0.01", "-o", out), 0,
+                "100 states on Rosenbrock4")
+
 if SANITIZED:
     print("skipped under the sanitizers: the RLIMIT_AS cases")
     test.finish()
+    sys.exit(0)
 
 # 20,000 states under a 3 GB address-space limit: 9.6e9 bytes do not fit.
 limit = 3_000_000_000
@@ -67,7 +73,4 @@ with open(out) as handle:
 test.check(abs(float(last[0]) - 0.01) < 1e-12, f"ran to 0.01: {last[0]}")
 test.check(all(abs(float(x) - 0.990049834) < 1e-6 for x in last[1:]), "x = exp(-0.01) in every column")
 
-# A model that fits is not refused: 100 states on Rosenbrock4.
-test.check_code(test.run("run", array_model(100), "--solver", "Rosenbrock4", "--stop", "0.01", "-o", out), 0,
-                "100 states on Rosenbrock4")
 test.finish()
