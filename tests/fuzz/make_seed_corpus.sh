@@ -13,12 +13,13 @@ for source_dir in examples stdlib tests/golden tests/hostile; do
   while IFS= read -r -d '' file; do
     # Inputs that work up to a resource limit take longer than the fuzzers'
     # per-input timeout by design, and a device import tests the loader's read
-    # limit; the hostile-input tests check those.
+    # limit; the hostile-input tests check those. Symbolic links are left out
+    # (-type f): the import tests link to /dev/zero and /etc/passwd.
     case "$file" in */limits/*) continue ;; esac
     grep -q 'import "/dev/' "$file" && continue
     hash="$(sha1sum "$file" | cut -c1-40)"
     cp "$file" "$out_dir/$hash"
     count=$((count + 1))
-  done < <(find "$repo_root/$source_dir" -name '*.cdpm' -size -1024k -print0)
+  done < <(find "$repo_root/$source_dir" -type f -name '*.cdpm' -size -1024k -print0)
 done
 echo "seed corpus: $count files from examples, stdlib and the test inputs in $out_dir"
