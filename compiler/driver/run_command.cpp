@@ -667,14 +667,13 @@ int ReportOutcome(const runtime::RunOutcome& outcome, const runtime::SimulatorMa
   return kExitUsage;
 }
 
+// The signal handlers are installed before it is called (RunCommand).
 int Simulate(const RunOptions& options, runtime::SimulatorManager& manager) {
   std::vector<std::size_t> plot_columns;
   if (std::optional<UsageError> error = PlotColumns(options.plot_vars, manager.layout(), plot_columns)) {
     PrintError(error->message);
     return kExitUsage;
   }
-  // Installed before the results file is made, so that no signal can end cdpm and leave it half made.
-  const SignalHandlers handlers;
   runtime::OutputSink sink;
   if (!options.output.empty()) {
     if (std::optional<std::string> error = sink.Open(options.output)) {
@@ -850,6 +849,10 @@ int RunCommand(const RunOptions& options) {
     PrintError(*error);
     return kExitModelErrors;
   }
+  // Installed before the manager is set up, which takes the handlers'
+  // descriptor (Timing), and before the results file is made, so that no
+  // signal can end cdpm and leave that file half made.
+  const SignalHandlers handlers;
   runtime::SimulatorManager manager;
   if (std::optional<std::string> error = manager.Setup(Timing(options, app), std::move(setups), std::move(routes))) {
     PrintError(*error);
