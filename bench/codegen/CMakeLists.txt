@@ -3,7 +3,7 @@ if(NOT TARGET cdpm_sema OR NOT TARGET cdpm_analysis)
 endif()
 
 add_library(cdpm_bench_codegen_models STATIC bench_models.cpp)
-target_link_libraries(cdpm_bench_codegen_models PUBLIC cdpm_options cdpm_codegen cdpm_analysis cdpm_sema fmt::fmt)
+target_link_libraries(cdpm_bench_codegen_models PUBLIC cdpm_options cdpm_jit cdpm_analysis cdpm_sema fmt::fmt)
 
 # The hand-written baseline is compiled at -O2, whatever the build type.
 add_library(cdpm_bench_handwritten STATIC handwritten_models.cpp)
@@ -20,5 +20,5 @@ target_link_libraries(codegen_compile_time_bench PRIVATE cdpm_bench_codegen_mode
 # Rosenbrock4 and CvodeBDF through an algebraic loop: generated Jacobian against finite differences.
 add_executable(codegen_loop_jacobian_bench loop_jacobian_bench.cpp
                ${PROJECT_SOURCE_DIR}/tests/unit/integrators/integrator_harness.cpp)
-target_link_libraries(codegen_loop_jacobian_bench PRIVATE cdpm_options cdpm_codegen cdpm_analysis cdpm_sema
+target_link_libraries(codegen_loop_jacobian_bench PRIVATE cdpm_options cdpm_jit cdpm_analysis cdpm_sema
                       cdpm_integrators fmt::fmt benchmark::benchmark)

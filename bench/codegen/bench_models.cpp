@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "compiler/analysis/analyse.h"
-#include "compiler/codegen/compile_model.h"
+#include "compiler/jit/compile_model.h"
 #include "compiler/sema/load_program.h"
 
 namespace cdpm::bench {
@@ -150,14 +150,14 @@ runtime::CompiledModel CompileSource(const std::string& source, StageSeconds* se
   stage.analysis = SecondsSince(start);
 
   start = std::chrono::steady_clock::now();
-  codegen::CompileOptions options;
+  jit::CompileOptions options;
   options.threads = threads;
   options.jacobians = jacobians;
   options.statistics = &stage.compile;
   if (level == 0) options.level = jit::OptimizationLevel::O0;
   if (level == 1) options.level = jit::OptimizationLevel::O1;
   if (level == 2) options.level = jit::OptimizationLevel::O2;
-  auto compiled = codegen::CompileModel(*analysed, options);
+  auto compiled = jit::CompileModel(*analysed, options);
   if (!compiled) throw std::runtime_error(llvm::toString(compiled.takeError()));
   stage.codegen = SecondsSince(start);
 

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "compiler/codegen/compile_model.h"
+#include "compiler/jit/compile_model.h"
 #include "runtime/model/compiled_model.h"
 
 namespace cdpm::bench {
@@ -25,7 +25,7 @@ std::string DistinctFlatSource(int states);
 struct StageSeconds {
   double front_end = 0, analysis = 0, codegen = 0, first_call = 0;
   double cpu = 0;  // process CPU time of all four, every thread included
-  codegen::CompileStatistics compile;
+  jit::CompileStatistics compile;
   double total() const { return front_end + analysis + codegen + first_call; }
 };
 

@@ -25,7 +25,7 @@
 #include <string>
 
 #include "compiler/analysis/analyse.h"
-#include "compiler/codegen/compile_model.h"
+#include "compiler/jit/compile_model.h"
 #include "compiler/sema/load_program.h"
 #include "tests/unit/integrators/integrator_harness.h"
 
@@ -61,7 +61,7 @@ runtime::CompiledModel CompileForOde(const std::string& source) {
       analysis::Analyse(program->models.front(), ir::SolverType::Ode, diagnostics);
   if (!analysed || analysed->model_class != analysis::ModelClass::OdeWithLoop)
     throw std::runtime_error("the benchmark model is not an ODE with an algebraic loop");
-  auto compiled = codegen::CompileModel(*analysed);
+  auto compiled = jit::CompileModel(*analysed);
   if (!compiled) throw std::runtime_error(llvm::toString(compiled.takeError()));
   if (compiled->ode_jacobian == nullptr) throw std::runtime_error("no Jacobian was generated through the loop");
   return std::move(*compiled);

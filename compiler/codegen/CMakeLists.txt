@@ -8,8 +8,6 @@ add_library(cdpm_codegen
   differentiate.cpp
   model_plan.cpp
   reroll.cpp
-  ir_emitter.cpp
-  compile_model.cpp
-  emit_native.cpp)
-target_link_libraries(cdpm_codegen PUBLIC cdpm_options cdpm_jit cdpm_ir cdpm_analysis cdpm_runtime_model
+  ir_emitter.cpp)
+target_link_libraries(cdpm_codegen PUBLIC cdpm_options cdpm_ir cdpm_analysis cdpm_runtime_model
                                            cdpm_codegen_support cdpm_llvm)

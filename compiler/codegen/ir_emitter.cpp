@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <climits>
 #include <optional>
-#include <stdexcept>
+#include "cdpm/check.h"
 #include <unordered_map>
 
 #include "compiler/codegen/reroll.h"
@@ -281,7 +281,7 @@ llvm::Value* ModuleEmitter::EmitOp(const ir::Node& node, llvm::Value* a, llvm::V
     case Op::Min: return b_.CreateSelect(b_.CreateFCmpOLT(y(), x()), y(), x());
     case Op::Max: return b_.CreateSelect(b_.CreateFCmpOGT(y(), x()), y(), x());
     case Op::Fmod: return b_.CreateFRem(x(), y());
-    default: throw std::logic_error("codegen: a leaf reached EmitOp");
+    default: CDPM_UNREACHABLE("leaves are read from their slots, never emitted as operations");
   }
 }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
-#include <stdexcept>
+#include "cdpm/check.h"
 
 #include "compiler/codegen/differentiate.h"
 #include "compiler/codegen/simplify.h"
@@ -24,7 +24,7 @@ Slot ModelPlan::LeafSlot(const ir::Node& leaf) const {
     case Op::Derivative: return state_derivative.at(leaf.index);
     case Op::Algebraic: return algebraic_value.at(leaf.index);
     case Op::Defined: return defined_value.at(leaf.index);
-    default: throw std::logic_error("codegen: no storage for this leaf");
+    default: CDPM_UNREACHABLE("only leaves that have storage reach LeafSlot");
   }
 }
 
@@ -197,13 +197,13 @@ void Planner::LayOutStorage() {
   auto unknown = [](Buffer buffer, std::int64_t index) { return Slot{buffer, static_cast<std::uint32_t>(index)}; };
   for (std::size_t j = 0; j < model_.states.size(); ++j) {
     std::int64_t position = unknown_of_state_[j];
-    if (position == kNotAnUnknown) throw std::logic_error("codegen: a state is not among the DAE unknowns");
+    CDPM_CHECK(position != kNotAnUnknown, "every state is one of the DAE unknowns");
     plan_.state_value.push_back(unknown(Buffer::Y, position));
     plan_.state_derivative.push_back(dae() ? unknown(Buffer::Yp, position) : unknown(Buffer::F, position));
   }
   for (std::size_t a = 0; a < model_.algebraics.size(); ++a) {
     std::int64_t position = unknown_of_algebraic_[a];
-    if (position == kNotAnUnknown) throw std::logic_error("codegen: an algebraic is not among the DAE unknowns");
+    CDPM_CHECK(position != kNotAnUnknown, "every algebraic is one of the DAE unknowns");
     plan_.algebraic_value.push_back(unknown(Buffer::Y, position));
   }
   for (std::size_t k = 0; k < model_.defined.size(); ++k) {
@@ -276,7 +276,7 @@ void Planner::PlanOdeRhs() {
 
 void Planner::PlanDaeResidual() {
   for (const analysis::EvaluationBlock& block : analysed_.explicit_blocks) {
-    if (block.is_loop) throw std::logic_error("codegen: a DAE's explicit block is a loop");
+    CDPM_CHECK(!block.is_loop, "a DAE's explicit blocks are not loops");
     for (std::size_t i = 0; i < block.members.size(); ++i)
       Assign(plan_.evaluate, SlotOf(block.members[i]), block.rhs.at(i), LeafOf(block.members[i]));
   }

@@ -1,7 +1,7 @@
 // `cdpm emit FILE [--model NAME] (--llvm | --asm | --obj OUT.o)`: compile one
 // model ahead of time. --llvm and --asm print to standard output; --obj
 // writes an object file exporting the C ABI documented in
-// compiler/codegen/emit_native.h.
+// compiler/jit/emit_native.h.
 
 #include <unistd.h>
 
@@ -15,7 +15,7 @@
 #include <string>
 
 #include "compiler/analysis/analyse.h"
-#include "compiler/codegen/emit_native.h"
+#include "compiler/jit/emit_native.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/driver/command.h"
 #include "compiler/driver/console.h"
@@ -104,10 +104,10 @@ int RunEmit(const EmitOptions& options) {
     report();
     return kExitModelErrors;
   }
-  codegen::NativeOutput kind = options.llvm       ? codegen::NativeOutput::LlvmIr
-                               : options.assembly ? codegen::NativeOutput::Assembly
-                                                  : codegen::NativeOutput::Object;
-  llvm::Expected<std::string> emitted = codegen::EmitNative(*analysed, kind);
+  jit::NativeOutput kind = options.llvm       ? jit::NativeOutput::LlvmIr
+                               : options.assembly ? jit::NativeOutput::Assembly
+                                                  : jit::NativeOutput::Object;
+  llvm::Expected<std::string> emitted = jit::EmitNative(*analysed, kind);
   if (!emitted) {
     diagnostics.Emit(model.span, DiagnosticId::CannotCompileModel, model.name, llvm::toString(emitted.takeError()));
     report();

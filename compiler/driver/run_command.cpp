@@ -23,7 +23,7 @@
 #include <fmt/format.h>
 
 #include "compiler/analysis/analyse.h"
-#include "compiler/codegen/compile_model.h"
+#include "compiler/jit/compile_model.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/driver/command.h"
 #include "compiler/driver/component_analysis.h"
@@ -345,9 +345,9 @@ bool CompileComponents(const ir::Program& program, const RunTarget& target, Algo
           return false;
         }
       }
-      codegen::CompileOptions compile_options;
+      jit::CompileOptions compile_options;
       compile_options.jacobians = algorithm.uses_jacobian;
-      llvm::Expected<runtime::CompiledModel> code = codegen::CompileModel(*analysed, compile_options);
+      llvm::Expected<runtime::CompiledModel> code = jit::CompileModel(*analysed, compile_options);
       if (!code) {
         diagnostics.Emit(resolved.span, DiagnosticId::CannotCompileModel, resolved.name, llvm::toString(code.takeError()));
         ok = false;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <stdexcept>
+#include "cdpm/check.h"
 
 namespace cdpm::ir {
 
@@ -88,7 +88,7 @@ double Apply(Op op, double a, double b, double c) {
     case Op::Min: return b < a ? b : a;
     case Op::Max: return b > a ? b : a;
     case Op::Fmod: return std::fmod(a, b);
-    default: throw std::logic_error("ir::Apply on a leaf");
+    default: CDPM_UNREACHABLE("ir::Apply is called on operations, never on leaves");
   }
 }
 

@@ -1,3 +1,5 @@
-# The only library that touches LLVM's ORC JIT and its native back end.
-add_library(cdpm_jit jit_session.cpp native_code.cpp)
-target_link_libraries(cdpm_jit PUBLIC cdpm_options cdpm_llvm Threads::Threads)
+# Codegen's modules to native code, in this process (CompileModel) or to a
+# file (EmitNative); the only library that touches LLVM's ORC JIT and its
+# native back end.
+add_library(cdpm_jit jit_session.cpp native_code.cpp compile_model.cpp emit_native.cpp)
+target_link_libraries(cdpm_jit PUBLIC cdpm_options cdpm_codegen cdpm_llvm Threads::Threads)

@@ -24,7 +24,7 @@ endfunction()
 
 cdpm_add_fuzzer(parse_fuzzer cdpm_parse)
 cdpm_add_fuzzer(check_fuzzer cdpm_sema cdpm_analysis)
-cdpm_add_fuzzer(codegen_fuzzer cdpm_sema cdpm_analysis cdpm_codegen cdpm_runtime_model)
+cdpm_add_fuzzer(codegen_fuzzer cdpm_sema cdpm_analysis cdpm_jit cdpm_runtime_model)
 add_custom_target(cdpm_fuzzers DEPENDS parse_fuzzer check_fuzzer codegen_fuzzer)
 
 # Every checked-in input, the fuzzers' finds among them, runs once through

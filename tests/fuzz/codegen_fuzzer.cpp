@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "compiler/analysis/analyse.h"
-#include "compiler/codegen/compile_model.h"
+#include "compiler/jit/compile_model.h"
 #include "compiler/sema/load_program.h"
 #include "runtime/model/model_instance.h"
 #include "tests/fuzz/fuzz_input.h"
@@ -58,10 +58,10 @@ void CompileAndEvaluate(const cdpm::ir::ResolvedModel& model, cdpm::ir::SolverTy
   if (!SmallEnough(model)) return;
   std::optional<cdpm::analysis::AnalysedModel> analysed = cdpm::analysis::Analyse(model, solver_type, diagnostics);
   if (!analysed) return;
-  cdpm::codegen::CompileOptions options;
+  cdpm::jit::CompileOptions options;
   options.threads = 1;
   options.level = cdpm::jit::OptimizationLevel::O1;
-  llvm::Expected<cdpm::runtime::CompiledModel> compiled = cdpm::codegen::CompileModel(*analysed, options);
+  llvm::Expected<cdpm::runtime::CompiledModel> compiled = cdpm::jit::CompileModel(*analysed, options);
   if (!compiled) {
     std::fprintf(stderr, "codegen failed on an analysed model: %s\n", llvm::toString(compiled.takeError()).c_str());
     std::abort();

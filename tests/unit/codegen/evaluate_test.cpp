@@ -70,7 +70,7 @@ struct EveryConstruct {
   }
 };
 
-void ExpectEveryConstructMatchesTheReference(const codegen::CompileOptions& options) {
+void ExpectEveryConstructMatchesTheReference(const jit::CompileOptions& options) {
   EveryConstruct model;
   runtime::CompiledModel compiled = CompileOrFail(model.builder.OdeInOrder(), options);
   ASSERT_NE(compiled.ode_rhs, nullptr);
@@ -113,7 +113,7 @@ TEST(GeneratedCode, MatchesTheReferenceEvaluatorForEveryConstruct) { ExpectEvery
 TEST(GeneratedCode, MatchesTheReferenceEvaluatorAtEveryOptimizationLevel) {
   for (jit::OptimizationLevel level : {jit::OptimizationLevel::O0, jit::OptimizationLevel::O1}) {
     SCOPED_TRACE(static_cast<int>(level));
-    codegen::CompileOptions options;
+    jit::CompileOptions options;
     options.level = level;
     ExpectEveryConstructMatchesTheReference(options);
   }
@@ -152,7 +152,7 @@ TEST(GeneratedCode, InitializeFillsDefaultsInOrderDerivedSlotsAndStarts) {
 TEST(GeneratedCode, SmallChunksGiveTheSameResults) {
   EveryConstruct model;
   runtime::CompiledModel whole = CompileOrFail(model.builder.OdeInOrder());
-  codegen::CompileOptions tiny;
+  jit::CompileOptions tiny;
   tiny.chunk_budget = 8;  // dozens of functions across several modules
   runtime::CompiledModel chunked = CompileOrFail(model.builder.OdeInOrder(), tiny);
   std::vector<double> p(whole.parameter_storage), y(2), yp(2), u(1);

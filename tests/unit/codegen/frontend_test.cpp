@@ -180,8 +180,8 @@ model Rod {
   const ir::ResolvedModel& model = loaded->program->models.at(0);
   std::optional<analysis::AnalysedModel> analysed = analysis::Analyse(model, ir::SolverType::Auto, *loaded->diagnostics);
   ASSERT_TRUE(analysed);
-  codegen::CompileStatistics folded, unrolled;
-  codegen::CompileOptions options;
+  jit::CompileStatistics folded, unrolled;
+  jit::CompileOptions options;
   // The Jacobian stays unrolled: d flux[i] / d T[i+1] shares k*(1 + 0.1*tanh(T[i]))
   // with d flux[i] / d T[i], so each column shares work with the next.
   options.jacobians = false;

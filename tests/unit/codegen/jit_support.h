@@ -9,13 +9,13 @@
 #include <limits>
 #include <string>
 
-#include "compiler/codegen/compile_model.h"
+#include "compiler/jit/compile_model.h"
 
 namespace cdpm::testing {
 
 inline runtime::CompiledModel CompileOrFail(const analysis::AnalysedModel& analysed,
-                                            const codegen::CompileOptions& options = {}) {
-  auto compiled = codegen::CompileModel(analysed, options);
+                                            const jit::CompileOptions& options = {}) {
+  auto compiled = jit::CompileModel(analysed, options);
   if (!compiled) {
     ADD_FAILURE() << llvm::toString(compiled.takeError());
     return {};

@@ -53,7 +53,7 @@ struct Instance {
   runtime::CompiledModel compiled;
   std::vector<double> p, u;
 
-  explicit Instance(const analysis::AnalysedModel& analysed, const codegen::CompileOptions& options = {})
+  explicit Instance(const analysis::AnalysedModel& analysed, const jit::CompileOptions& options = {})
       : compiled(CompileOrFail(analysed, options)) {
     p.resize(compiled.parameter_storage);
     u.resize(compiled.input_count);
@@ -248,7 +248,7 @@ TEST(LoopJacobian, ChainedLoopsMatchRhsDifferences) {
 
 TEST(LoopJacobian, ChainedLoopsGiveTheSameJacobianInSmallChunks) {
   analysis::AnalysedModel analysed = AnalyseForOde(ChainedLoops());
-  codegen::CompileOptions tiny;
+  jit::CompileOptions tiny;
   tiny.chunk_budget = 8;  // sensitivities and the entries that read them in separate functions and modules
   Instance whole(analysed), chunked(analysed, tiny);
   ExpectMatchesRhsDifferences(chunked, -1.0, 1.0, 17, 5);

@@ -39,8 +39,8 @@ Folded FoldPlan(const analysis::AnalysedModel& analysed) {
   return {codegen::RerollUniformRuns(plan, plan.evaluate), codegen::RerollUniformRuns(plan, plan.jacobian)};
 }
 
-codegen::CompileOptions Unrolled() {
-  codegen::CompileOptions options;
+jit::CompileOptions Unrolled() {
+  jit::CompileOptions options;
   options.reroll = false;
   return options;
 }
@@ -239,8 +239,8 @@ TEST(Reroll, DaeResidualsAndTheirCjTermsFold) {
 
 TEST(Reroll, FoldedCodeIsAFractionOfTheUnrolledCode) {
   Chain chain(500);
-  codegen::CompileStatistics folded, unrolled;
-  codegen::CompileOptions options;
+  jit::CompileStatistics folded, unrolled;
+  jit::CompileOptions options;
   options.statistics = &folded;
   options.level = jit::OptimizationLevel::O0;  // quicker; the count is of the IR as emitted
   CompileOrFail(chain.builder.OdeInOrder(), options);

@@ -1,4 +1,4 @@
-#include "compiler/codegen/compile_model.h"
+#include "compiler/jit/compile_model.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,7 +10,18 @@
 #include "compiler/codegen/model_plan.h"
 #include "compiler/jit/jit_session.h"
 
-namespace cdpm::codegen {
+namespace cdpm::jit {
+
+using codegen::AllChunks;
+using codegen::ChunkedPlan;
+using codegen::ChunkRef;
+using codegen::CodeSize;
+using codegen::EmitModule;
+using codegen::EntryPointNames;
+using codegen::kDenseSolveSymbol;
+using codegen::ModelPlan;
+using codegen::ModuleContents;
+using codegen::PlanModel;
 
 namespace {
 
@@ -140,4 +151,4 @@ llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedMode
   return model;
 }
 
-}  // namespace cdpm::codegen
+}  // namespace cdpm::jit

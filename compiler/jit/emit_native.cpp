@@ -1,16 +1,24 @@
-#include "compiler/codegen/emit_native.h"
+#include "compiler/jit/emit_native.h"
 
 #include <llvm/IR/Verifier.h>
 #include <llvm/Support/raw_ostream.h>
 
 #include <stdexcept>
 
-#include "compiler/codegen/compile_model.h"
+#include "compiler/jit/compile_model.h"
 #include "compiler/codegen/ir_emitter.h"
 #include "compiler/codegen/model_plan.h"
 #include "compiler/jit/native_code.h"
 
-namespace cdpm::codegen {
+namespace cdpm::jit {
+
+using codegen::AllChunks;
+using codegen::ChunkedPlan;
+using codegen::CodeSize;
+using codegen::EmitModule;
+using codegen::ModelPlan;
+using codegen::ModuleContents;
+using codegen::PlanModel;
 
 llvm::Expected<std::string> EmitNative(const analysis::AnalysedModel& analysed, NativeOutput output) {
   ModelPlan plan;
@@ -43,4 +51,4 @@ llvm::Expected<std::string> EmitNative(const analysis::AnalysedModel& analysed, 
                              level);
 }
 
-}  // namespace cdpm::codegen
+}  // namespace cdpm::jit

@@ -12,7 +12,7 @@
 #include "compiler/jit/native_code.h"
 #include "runtime/model/compiled_model.h"
 
-namespace cdpm::codegen {
+namespace cdpm::jit {
 
 // Where the compile time went, for benchmarks (seconds are wall time).
 struct CompileStatistics {
@@ -47,4 +47,4 @@ jit::OptimizationLevel LevelForSize(std::size_t nodes);
 llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedModel& analysed,
                                                     const CompileOptions& options = {});
 
-}  // namespace cdpm::codegen
+}  // namespace cdpm::jit

@@ -24,11 +24,11 @@
 
 #include "compiler/analysis/analysed_model.h"
 
-namespace cdpm::codegen {
+namespace cdpm::jit {
 
 enum class NativeOutput { LlvmIr, Assembly, Object };
 
 // Returns the text (IR, assembly) or bytes (object) of the compiled model.
 llvm::Expected<std::string> EmitNative(const analysis::AnalysedModel& analysed, NativeOutput output);
 
-}  // namespace cdpm::codegen
+}  // namespace cdpm::jit
