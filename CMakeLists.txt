@@ -18,6 +18,7 @@ option(CDPM_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(CdpmDependencies)
 include(CdpmWarnings)
+include(CdpmLayers)
 
 set(CDPM_STDLIB_DIR "${CMAKE_CURRENT_SOURCE_DIR}/stdlib" CACHE PATH "Where std/... imports resolve")
 

@@ -1,6 +1,8 @@
 add_library(cdpm_options INTERFACE)
 target_compile_options(cdpm_options INTERFACE -Wall -Wextra -Wpedantic)
-target_include_directories(cdpm_options INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
+# The public headers (include/cdpm) are the one folder every target sees;
+# each stage's own headers come with its library (cmake/CdpmLayers.cmake).
+target_include_directories(cdpm_options INTERFACE ${PROJECT_SOURCE_DIR}/include)
 if(CDPM_SANITIZE)
   target_compile_options(cdpm_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                 -fno-sanitize-recover=undefined)

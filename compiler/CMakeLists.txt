@@ -1,4 +1,5 @@
 add_subdirectory(diagnostics)
+add_subdirectory(ast)
 add_subdirectory(ir)
 add_subdirectory(parse)
 add_subdirectory(sema)

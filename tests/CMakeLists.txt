@@ -1,4 +1,6 @@
 include(GoogleTest)
+# Tests reach into every stage.
+include_directories(${PROJECT_SOURCE_DIR})
 add_subdirectory(unit)
 add_subdirectory(golden)
 add_subdirectory(e2e)

@@ -14,3 +14,4 @@ add_library(cdpm_analysis
   structure.cpp
   symbolic.cpp)
 target_link_libraries(cdpm_analysis PUBLIC cdpm_options cdpm_ir cdpm_diagnostics)
+cdpm_stage_headers(cdpm_analysis compiler/analysis)

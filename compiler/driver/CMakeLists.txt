@@ -4,3 +4,4 @@ add_executable(cdpm main.cpp component_analysis.cpp console.cpp usage_suggestion
 target_compile_definitions(cdpm PRIVATE CDPM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(cdpm PRIVATE cdpm_options CLI11::CLI11 cdpm_parse cdpm_sema cdpm_analysis cdpm_jit
                                    cdpm_integrators cdpm_output cdpm_manager)
+cdpm_stage_headers(cdpm compiler/driver)

@@ -1,2 +1,3 @@
 add_library(cdpm_ir expr_graph.cpp)
 target_link_libraries(cdpm_ir PUBLIC cdpm_options cdpm_diagnostics)
+cdpm_stage_headers(cdpm_ir compiler/ir)

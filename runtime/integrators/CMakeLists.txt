@@ -28,3 +28,4 @@ target_compile_definitions(cdpm_integrators PRIVATE BOOST_UBLAS_NDEBUG)
 # Boost 1.74's uBLAS calls std::allocator::construct, which C++20 removed;
 # rosenbrock4 needs uBLAS, so its one file is compiled as C++17.
 set_source_files_properties(rosenbrock4.cpp PROPERTIES COMPILE_OPTIONS "-std=c++17")
+cdpm_stage_headers(cdpm_integrators runtime/integrators)
