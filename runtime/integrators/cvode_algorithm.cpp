@@ -19,6 +19,9 @@ CallbackRecord& RecordOf(void* record) { return *static_cast<CallbackRecord*>(re
 constexpr PropertySetters kCvodeSetters{"CVode", CVodeSStolerances, CVodeSetMaxNumSteps, CVodeSetMaxOrd,
                                         CVodeSetMaxStep, CVodeSetMinStep};
 
+constexpr StepCalls kCvodeStepCalls{CVodeGetReturnFlagName, CVodeSetStopTime, "CVodeSetStopTime", CVodeGetNumSteps,
+                                    "CVodeGetNumSteps", CV_TSTOP_RETURN};
+
 constexpr MethodRemedies kAdamsRemedies{
     "increase MaxNumSteps, or try CvodeBDF or Rosenbrock4 for stiff problems",
     "lower MinTimeStep, set MaxTimeStep or loosen the tolerances; try CvodeBDF or Rosenbrock4 for stiff problems",
@@ -83,7 +86,7 @@ int CvodeAlgorithm::SparseJacobian(realtype t, N_Vector y, N_Vector, SUNMatrix j
 }
 
 void CvodeAlgorithm::AttachLinearSolver(SetupCheck& check) {
-  const CompiledModel& model = record_.component->model();
+  const CompiledModel& model = run_.record.component->model();
   linear_system_ = CreateLinearSystem(model, y_.get(), context_.get(), check);
   if (!check.ok()) return;
   check(CVodeSetLinearSolver(memory_.get(), linear_system_.solver.get(), linear_system_.matrix.get()),
@@ -101,15 +104,10 @@ Status CvodeAlgorithm::Initialize(ModelInstance& component, double t0, const Pro
     return Failure(Info(), t0, "the model is a DAE, which needs a DAE algorithm", "use IDA");
   }
   const double max_step = EffectiveMaxStep(properties, limits);
-  if (Status bounds = CheckStepBounds(Info(), t0, properties, max_step); !bounds.ok()) return bounds;
   ReleaseSolver();
-  record_ = CallbackRecord{};
-  record_.component = &component;
-  t_ = t0;
-  max_num_steps_ = properties.max_num_steps;
-  // SUNDIALS has no zero-length systems; for a component of outputs only, time alone moves on.
-  stateless_ = component.size() == 0;
-  if (stateless_) return Status::Ok();
+  if (Status start = StartRun(Info(), component, t0, properties, max_step, run_); !start.ok() || run_.stateless) {
+    return start;
+  }
 
   SetupCheck check(Info(), t0, CVodeGetReturnFlagName);
   context_ = CreateContext(check);
@@ -121,9 +119,9 @@ Status CvodeAlgorithm::Initialize(ModelInstance& component, double t0, const Pro
   if (!check.ok()) return check.status();
 
   void* cvode = memory_.get();
-  check(CVodeSetErrHandlerFn(cvode, StoreErrorMessage, &record_), "CVodeSetErrHandlerFn");
+  check(CVodeSetErrHandlerFn(cvode, StoreErrorMessage, &run_.record), "CVodeSetErrHandlerFn");
   check(CVodeInit(cvode, Rhs, t0, y_.get()), "CVodeInit");
-  check(CVodeSetUserData(cvode, &record_), "CVodeSetUserData");
+  check(CVodeSetUserData(cvode, &run_.record), "CVodeSetUserData");
   ApplyProperties(kCvodeSetters, cvode, properties, method_max_order_, max_step, check);
   if (check.ok()) AttachLinearSolver(check);
   if (method_ == CV_BDF) {
@@ -138,23 +136,17 @@ double CvodeAlgorithm::NextStepSize() const {
 }
 
 Status CvodeAlgorithm::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
-  if (auto done = AdvanceWithoutSolver(Info(), stateless_, memory_ != nullptr, t_, t_end, report)) return *done;
   void* cvode = memory_.get();
-  SetupCheck check(Info(), t_, CVodeGetReturnFlagName);
-  check(CVodeSetStopTime(cvode, t_end), "CVodeSetStopTime");
-  if (!check.ok()) return check.status();
-
-  record_.model_status = kModelOk;
-  realtype t_reached = t_;
-  const int flag = CountingSteps(CVodeGetNumSteps, cvode, "CVodeGetNumSteps", check, report, [&] {
-    return CVode(cvode, t_end, y_.get(), &t_reached, may_stop_early ? CV_ONE_STEP : CV_NORMAL);
-  });
-  const double* solution = N_VGetArrayPointer(y_.get());
-  std::copy(solution, solution + record_.component->size(), record_.component->y.begin());
-  t_ = flag == CV_TSTOP_RETURN ? t_end : t_reached;
-  report.time_reached = t_;
-  if (flag < 0) return SolverFailure(flag, t_reached);
-  return check.status();
+  return AdvanceRun(
+      Info(), kCvodeStepCalls, cvode, run_, t_end, report,
+      [&](realtype& t_reached) {
+        return CVode(cvode, t_end, y_.get(), &t_reached, may_stop_early ? CV_ONE_STEP : CV_NORMAL);
+      },
+      [&] {
+        const double* solution = N_VGetArrayPointer(y_.get());
+        std::copy(solution, solution + run_.record.component->size(), run_.record.component->y.begin());
+      },
+      [&](int flag, double t) { return SolverFailure(flag, t); });
 }
 
 void CvodeAlgorithm::ReleaseSolver() {
@@ -166,8 +158,8 @@ void CvodeAlgorithm::ReleaseSolver() {
 }
 
 Status CvodeAlgorithm::SolverFailure(int flag, double t) const {
-  return SolveFailureStatus(Info(), t, SolveFailureOf(flag), FlagName(CVodeGetReturnFlagName, flag), record_,
-                            max_num_steps_, method_ == CV_ADAMS ? kAdamsRemedies : kBdfRemedies);
+  return SolveFailureStatus(Info(), t, SolveFailureOf(flag), FlagName(CVodeGetReturnFlagName, flag), run_.record,
+                            run_.max_num_steps, method_ == CV_ADAMS ? kAdamsRemedies : kBdfRemedies);
 }
 
 }  // namespace cdpm::runtime

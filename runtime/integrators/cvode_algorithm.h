@@ -46,10 +46,7 @@ class CvodeAlgorithm final : public IntegrationBase {
   int method_;
   const AlgorithmInfo* info_;
   int method_max_order_;
-  long max_num_steps_ = 0;
-  double t_ = 0;
-  bool stateless_ = false;
-  sundials_support::CallbackRecord record_;
+  sundials_support::SolverRun run_;
   // Declared so that CVODE's memory is freed first and the context last.
   sundials_support::Context context_;
   sundials_support::Vector y_;

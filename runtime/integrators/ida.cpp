@@ -34,6 +34,9 @@ const char* kSingularRemedy =
 constexpr PropertySetters kIdaSetters{"IDA", IDASStolerances, IDASetMaxNumSteps, IDASetMaxOrd, IDASetMaxStep,
                                       IDASetMinStep};
 
+constexpr StepCalls kIdaStepCalls{IDAGetReturnFlagName, IDASetStopTime, "IDASetStopTime", IDAGetNumSteps, "IDAGetNumSteps",
+                                  IDA_TSTOP_RETURN};
+
 constexpr MethodRemedies kIdaRemedies{
     "increase MaxNumSteps", "lower MinTimeStep, set MaxTimeStep or loosen the tolerances",
     "check that the algebraic equations have a solution near the current state; set MaxTimeStep"};
@@ -99,10 +102,7 @@ class Ida final : public IntegrationBase {
   // SingularMatrixReason for IDA's last linear solver call.
   std::string SingularReason() const;
 
-  long max_num_steps_ = 0;
-  double t_ = 0;
-  bool stateless_ = false;
-  CallbackRecord record_;
+  SolverRun run_;
   // Declared so that IDA's memory is freed first and the context last.
   Context context_;
   Vector y_, yp_, id_;
@@ -135,7 +135,7 @@ int Ida::SparseJacobian(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vect
 }
 
 void Ida::AttachLinearSolver(SetupCheck& check) {
-  const CompiledModel& model = record_.component->model();
+  const CompiledModel& model = run_.record.component->model();
   linear_system_ = CreateLinearSystem(model, y_.get(), context_.get(), check);
   if (!check.ok()) return;
   check(IDASetLinearSolver(memory_.get(), linear_system_.solver.get(), linear_system_.matrix.get()),
@@ -163,15 +163,10 @@ Status Ida::Initialize(ModelInstance& component, double t0, const Properties& pr
     return Failure(Info(), t0, "the model is an ODE without a residual form", "use an ODE algorithm");
   }
   const double max_step = EffectiveMaxStep(properties, limits);
-  if (Status bounds = CheckStepBounds(Info(), t0, properties, max_step); !bounds.ok()) return bounds;
   ReleaseSolver();
-  record_ = CallbackRecord{};
-  record_.component = &component;
-  t_ = t0;
-  max_num_steps_ = properties.max_num_steps;
-  // SUNDIALS has no zero-length systems; for a component of outputs only, time alone moves on.
-  stateless_ = component.size() == 0;
-  if (stateless_) return Status::Ok();
+  if (Status start = StartRun(Info(), component, t0, properties, max_step, run_); !start.ok() || run_.stateless) {
+    return start;
+  }
 
   SetupCheck check(Info(), t0, IDAGetReturnFlagName);
   context_ = CreateContext(check);
@@ -185,9 +180,9 @@ Status Ida::Initialize(ModelInstance& component, double t0, const Properties& pr
   if (!check.ok()) return check.status();
 
   void* ida = memory_.get();
-  check(IDASetErrHandlerFn(ida, StoreErrorMessage, &record_), "IDASetErrHandlerFn");
+  check(IDASetErrHandlerFn(ida, StoreErrorMessage, &run_.record), "IDASetErrHandlerFn");
   check(IDAInit(ida, Residual, t0, y_.get(), yp_.get()), "IDAInit");
-  check(IDASetUserData(ida, &record_), "IDASetUserData");
+  check(IDASetUserData(ida, &run_.record), "IDASetUserData");
   check(IDASetId(ida, id_.get()), "IDASetId");
   ApplyProperties(kIdaSetters, ida, properties, kIdaMaxOrder, max_step, check);
   if (check.ok()) AttachLinearSolver(check);
@@ -196,13 +191,13 @@ Status Ida::Initialize(ModelInstance& component, double t0, const Properties& pr
 }
 
 Status Ida::ConsistentStart(double t0, double first_output) {
-  record_.model_status = kModelOk;
+  run_.record.model_status = kModelOk;
   const int flag = IDACalcIC(memory_.get(), IDA_YA_YDP_INIT, first_output);
   if (flag < 0) {
     std::string detail = FlagName(IDAGetReturnFlagName, flag);
     // A singular matrix is recoverable for IDACalcIC, so it ends as IDA_NO_RECOVERY, and is named here.
-    const std::string singular = record_.model_status == kModelOk ? SingularReason() : "";
-    if (record_.model_status != kModelOk) detail += ", " + record_.model_reason;
+    const std::string singular = run_.record.model_status == kModelOk ? SingularReason() : "";
+    if (run_.record.model_status != kModelOk) detail += ", " + run_.record.model_reason;
     if (!singular.empty()) detail += ": " + singular;
     return Failure(Info(), t0, "inconsistent initial conditions (IDACalcIC failed: " + detail + ")",
                    singular.empty() ? "give start values that satisfy the algebraic equations, and ddt values as "
@@ -216,7 +211,7 @@ Status Ida::ConsistentStart(double t0, double first_output) {
 }
 
 void Ida::CopyOut() {
-  ModelInstance& component = *record_.component;
+  ModelInstance& component = *run_.record.component;
   const double* y = N_VGetArrayPointer(y_.get());
   const double* yp = N_VGetArrayPointer(yp_.get());
   std::copy(y, y + component.size(), component.y.begin());
@@ -229,36 +224,27 @@ double Ida::NextStepSize() const {
 }
 
 Status Ida::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
-  if (auto done = AdvanceWithoutSolver(Info(), stateless_, memory_ != nullptr, t_, t_end, report)) return *done;
   void* ida = memory_.get();
-  SetupCheck check(Info(), t_, IDAGetReturnFlagName);
-  check(IDASetStopTime(ida, t_end), "IDASetStopTime");
-  if (!check.ok()) return check.status();
-
-  record_.model_status = kModelOk;
-  realtype t_reached = t_;
-  const int flag = CountingSteps(IDAGetNumSteps, ida, "IDAGetNumSteps", check, report, [&] {
-    return IDASolve(ida, t_end, &t_reached, y_.get(), yp_.get(), may_stop_early ? IDA_ONE_STEP : IDA_NORMAL);
-  });
-  CopyOut();
-  t_ = flag == IDA_TSTOP_RETURN ? t_end : t_reached;
-  report.time_reached = t_;
-  if (flag < 0) return SolverFailure(flag, t_reached);
-  return check.status();
+  return AdvanceRun(
+      Info(), kIdaStepCalls, ida, run_, t_end, report,
+      [&](realtype& t_reached) {
+        return IDASolve(ida, t_end, &t_reached, y_.get(), yp_.get(), may_stop_early ? IDA_ONE_STEP : IDA_NORMAL);
+      },
+      [&] { CopyOut(); }, [&](int flag, double t) { return SolverFailure(flag, t); });
 }
 
 std::string Ida::SingularReason() const {
   long last_linear_flag = 0;
   if (IDAGetLastLinFlag(memory_.get(), &last_linear_flag) != IDA_SUCCESS) return "";
-  return SingularMatrixReason(last_linear_flag, linear_system_.solver.get(), *record_.component);
+  return SingularMatrixReason(last_linear_flag, linear_system_.solver.get(), *run_.record.component);
 }
 
 Status Ida::SolverFailure(int flag, double t) const {
-  if (record_.model_status == kModelOk && (flag == IDA_CONV_FAIL || flag == IDA_LSETUP_FAIL)) {
+  if (run_.record.model_status == kModelOk && (flag == IDA_CONV_FAIL || flag == IDA_LSETUP_FAIL)) {
     if (std::string singular = SingularReason(); !singular.empty()) return Failure(Info(), t, singular, kSingularRemedy);
   }
-  return SolveFailureStatus(Info(), t, SolveFailureOf(flag), FlagName(IDAGetReturnFlagName, flag), record_,
-                            max_num_steps_, kIdaRemedies);
+  return SolveFailureStatus(Info(), t, SolveFailureOf(flag), FlagName(IDAGetReturnFlagName, flag), run_.record,
+                            run_.max_num_steps, kIdaRemedies);
 }
 
 }  // namespace

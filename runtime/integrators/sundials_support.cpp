@@ -110,13 +110,6 @@ LinearSystem CreateLinearSystem(const CompiledModel& model, N_Vector y, SUNConte
   return system;
 }
 
-Status CheckStepBounds(const AlgorithmInfo& info, double t0, const Properties& properties, double max_step) {
-  if (properties.min_time_step > max_step) {
-    return Failure(info, t0, "MinTimeStep is larger than MaxTimeStep", "lower MinTimeStep");
-  }
-  return Status::Ok();
-}
-
 void ApplyProperties(const PropertySetters& set, void* memory, const Properties& properties, int method_max_order,
                      double max_step, SetupCheck& check) {
   const std::string prefix = set.prefix;
@@ -166,17 +159,40 @@ Status SolveFailureStatus(const AlgorithmInfo& info, double t, SolveFailure kind
   return Failure(info, t, reason, "");
 }
 
-std::optional<Status> AdvanceWithoutSolver(const AlgorithmInfo& info, bool stateless, bool initialized, double& t,
-                                           double t_end, AdvanceReport& report) {
+namespace {
+
+// A MinTimeStep above the `max_step` in use is refused before any SUNDIALS call.
+Status CheckStepBounds(const AlgorithmInfo& info, double t0, const Properties& properties, double max_step) {
+  if (properties.min_time_step > max_step) {
+    return Failure(info, t0, "MinTimeStep is larger than MaxTimeStep", "lower MinTimeStep");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Status StartRun(const AlgorithmInfo& info, ModelInstance& component, double t0, const Properties& properties,
+                double max_step, SolverRun& run) {
+  if (Status bounds = CheckStepBounds(info, t0, properties, max_step); !bounds.ok()) return bounds;
+  run.record = CallbackRecord{};
+  run.record.component = &component;
+  run.t = t0;
+  run.max_num_steps = properties.max_num_steps;
+  run.stateless = component.size() == 0;
+  return Status::Ok();
+}
+
+std::optional<Status> AdvanceWithoutSolver(const AlgorithmInfo& info, SolverRun& run, bool initialized, double t_end,
+                                           AdvanceReport& report) {
   report.internal_steps = 0;
-  if (stateless) {
-    t = std::max(t, t_end);
-    report.time_reached = t;
+  if (run.stateless) {
+    run.t = std::max(run.t, t_end);
+    report.time_reached = run.t;
     return Status::Ok();
   }
-  report.time_reached = t;
-  if (!initialized) return Failure(info, t, "Advance was called without a successful Initialize", "");
-  if (!(t_end > t)) return Status::Ok();
+  report.time_reached = run.t;
+  if (!initialized) return Failure(info, run.t, "Advance was called without a successful Initialize", "");
+  if (!(t_end > run.t)) return Status::Ok();
   return std::nullopt;
 }
 

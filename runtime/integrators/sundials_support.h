@@ -51,6 +51,19 @@ struct CallbackRecord {
   std::string solver_message;   // the solver's last error message
 };
 
+// What a SUNDIALS algorithm keeps of a run besides its solver objects.
+struct SolverRun {
+  CallbackRecord record;  // its address is the solvers' user data, so it stays put
+  double t = 0;
+  long max_num_steps = 0;
+  bool stateless = false;  // no unknowns: SUNDIALS has no zero-length systems, so time alone moves on
+};
+
+// Initialize's part that calls no solver: refuses a MinTimeStep above
+// `max_step` (before any SUNDIALS call), then starts `run` over for `component` at t0.
+Status StartRun(const AlgorithmInfo& info, ModelInstance& component, double t0, const Properties& properties,
+                double max_step, SolverRun& run);
+
 // Records a failing model status; returns the SUNDIALS callback code:
 // 1 (recoverable: retry with a smaller step) for NaN or infinity, -1 otherwise.
 int RecordModelStatus(CallbackRecord& record, int status, double t);
@@ -107,9 +120,6 @@ struct LinearSystem {
 };
 LinearSystem CreateLinearSystem(const CompiledModel& model, N_Vector y, SUNContext context, SetupCheck& check);
 
-// A MinTimeStep above the `max_step` in use is refused before any SUNDIALS call.
-Status CheckStepBounds(const AlgorithmInfo& info, double t0, const Properties& properties, double max_step);
-
 // CVODE's or IDA's function for each property both solvers have; `prefix`
 // ("CVode", "IDA") completes their names in failure messages.
 struct PropertySetters {
@@ -151,25 +161,47 @@ Status SolveFailureStatus(const AlgorithmInfo& info, double t, SolveFailure kind
                           const CallbackRecord& record, long max_num_steps, const MethodRemedies& remedies);
 
 // The part of Advance that calls no solver. A component without unknowns
-// moves its time on (SUNDIALS has no zero-length systems), a call before a
-// successful Initialize fails, and a call for a time already reached does
-// nothing; each returns its status. Otherwise nothing is returned and the
-// solver must step.
-std::optional<Status> AdvanceWithoutSolver(const AlgorithmInfo& info, bool stateless, bool initialized, double& t,
-                                           double t_end, AdvanceReport& report);
+// moves its time on, a call before a successful Initialize fails, and a call
+// for a time already reached does nothing; each returns its status.
+// Otherwise nothing is returned and the solver must step.
+std::optional<Status> AdvanceWithoutSolver(const AlgorithmInfo& info, SolverRun& run, bool initialized, double t_end,
+                                           AdvanceReport& report);
 
-// Runs `solve`, which returns the solver's flag, and counts in `report` the
-// internal steps it took, from `get_num_steps` (CVodeGetNumSteps or IDA's).
-template <typename Solve>
-int CountingSteps(int (*get_num_steps)(void*, long int*), void* memory, const char* name, SetupCheck& check,
-                  AdvanceReport& report, Solve solve) {
-  long int before = 0;
-  check(get_num_steps(memory, &before), name);
-  const int flag = solve();
-  long int after = before;
-  check(get_num_steps(memory, &after), name);
-  report.internal_steps = static_cast<std::size_t>(after - before);
-  return flag;
+// CVODE's or IDA's calls that Advance makes, which differ by name only.
+struct StepCalls {
+  char* (*flag_name)(long int);
+  int (*set_stop_time)(void*, realtype);
+  const char* set_stop_time_name;
+  int (*get_num_steps)(void*, long int*);
+  const char* get_num_steps_name;
+  int stop_time_return;  // CV_TSTOP_RETURN or IDA_TSTOP_RETURN
+};
+
+// One sync step to `t_end` on the solver at `memory`: sets the stop time,
+// calls `solve(t_reached)`, which returns the solver's flag, counts the
+// internal steps it took, calls `copy_out()` and moves `run.t` on. A negative
+// flag is turned into a status by `failure(flag, t_reached)`.
+template <typename SolveFn, typename CopyOutFn, typename FailureFn>
+Status AdvanceRun(const AlgorithmInfo& info, const StepCalls& calls, void* memory, SolverRun& run, double t_end,
+                  AdvanceReport& report, SolveFn solve, CopyOutFn copy_out, FailureFn failure) {
+  if (auto done = AdvanceWithoutSolver(info, run, memory != nullptr, t_end, report)) return *done;
+  SetupCheck check(info, run.t, calls.flag_name);
+  check(calls.set_stop_time(memory, t_end), calls.set_stop_time_name);
+  if (!check.ok()) return check.status();
+
+  run.record.model_status = kModelOk;
+  long int steps_before = 0;
+  check(calls.get_num_steps(memory, &steps_before), calls.get_num_steps_name);
+  realtype t_reached = run.t;
+  const int flag = solve(t_reached);
+  long int steps_after = steps_before;
+  check(calls.get_num_steps(memory, &steps_after), calls.get_num_steps_name);
+  report.internal_steps = static_cast<std::size_t>(steps_after - steps_before);
+  copy_out();
+  run.t = flag == calls.stop_time_return ? t_end : t_reached;
+  report.time_reached = run.t;
+  if (flag < 0) return failure(flag, t_reached);
+  return check.status();
 }
 
 }  // namespace cdpm::runtime::sundials_support
