@@ -527,20 +527,23 @@ void ModuleBuilder::SetApplicationName(const char* begin) {
 
 void ModuleBuilder::EndApplication(const char* close) { module_.applications.back().span.end = Offset(close) + 1; }
 
+template <typename Block>
+void ModuleBuilder::OpenSettingBlock(std::vector<Block>& blocks, ast::Identifier Block::*name, const char* begin,
+                                     SettingTarget target) {
+  Block block;
+  block.*name = IdentifierAt(begin);
+  block.span = Span(Offset(pending_begin_), (block.*name).span.end);
+  blocks.push_back(std::move(block));
+  setting_target_ = target;
+}
+
 void ModuleBuilder::SetIntegratorName(const char* begin) {
-  ast::Integrator integrator;
-  integrator.algorithm = IdentifierAt(begin);
-  integrator.span = Span(Offset(pending_begin_), integrator.algorithm.span.end);
-  module_.applications.back().integrators.push_back(std::move(integrator));
-  setting_target_ = SettingTarget::Integrator;
+  OpenSettingBlock(module_.applications.back().integrators, &ast::Integrator::algorithm, begin,
+                   SettingTarget::Integrator);
 }
 
 void ModuleBuilder::SetComponentName(const char* begin) {
-  ast::Component component;
-  component.name = IdentifierAt(begin);
-  component.span = Span(Offset(pending_begin_), component.name.span.end);
-  module_.applications.back().components.push_back(std::move(component));
-  setting_target_ = SettingTarget::Component;
+  OpenSettingBlock(module_.applications.back().components, &ast::Component::name, begin, SettingTarget::Component);
 }
 
 void ModuleBuilder::SetComponentModel(const char* begin) {

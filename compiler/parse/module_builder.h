@@ -181,6 +181,10 @@ class ModuleBuilder {
   SourceSpan Span(std::uint32_t begin, std::uint32_t end) const { return {file_, begin, end}; }
   SourceSpan Span(const char* begin, const char* end) const { return Span(Offset(begin), Offset(end)); }
   ast::Identifier IdentifierAt(const char* begin) const;
+  // An integrator or component block named at `begin`, which its settings then fill.
+  template <typename Block>
+  void OpenSettingBlock(std::vector<Block>& blocks, ast::Identifier Block::*name, const char* begin,
+                        SettingTarget target);
   std::string StringAt(const char* string_begin, SourceSpan* span) const;
 
   ast::ExprId AddExpr(ast::Expr expr);
