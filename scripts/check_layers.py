@@ -19,7 +19,7 @@ import sys
 
 # rank, folder, what it is. A folder covers its subfolders.
 LAYERS = [
-    (0, "include/cdpm", "public headers: CDPM_CHECK, the C ABI of generated code, the embedding API"),
+    (0, "include/cdpm", "public headers"),
     (1, "runtime/model", "the CompiledModel seam that the compiler fills and the runtime runs"),
     (1, "runtime/catalogue", "the algorithm catalogue: names, kinds, properties, defaults"),
     (2, "compiler/diagnostics", "the diagnostics registry, engine and renderers"),
@@ -37,7 +37,6 @@ LAYERS = [
     (14, "runtime/output", "CSV, plots, progress"),
     (15, "compiler/link", "an application linked to its compiled models, and run"),
     (16, "compiler/driver", "the cdpm program"),
-    (16, "python", "the Python module"),
 ]
 
 SOURCE_TOP = ("include", "compiler", "runtime", "grammar", "python")
