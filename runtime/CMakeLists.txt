@@ -1,4 +1,5 @@
 add_subdirectory(model)
+add_subdirectory(catalogue)
 add_subdirectory(integrators)
 add_subdirectory(output)
 add_subdirectory(manager)

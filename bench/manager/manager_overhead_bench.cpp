@@ -82,7 +82,7 @@ void ManagerWithCsvOutput(benchmark::State& state) {
     SimulatorManager manager;
     ComponentSetup setup;
     setup.model = model;
-    setup.algorithm = "RungeKutta4";
+    setup.algorithm = AlgorithmCatalogue::Instance().Find("RungeKutta4");
     ManagerSettings settings;
     settings.timing = {kTimeStep, 100, kStopTime, 0};
     if (manager.Setup(settings, {setup}, {})) {

@@ -29,6 +29,7 @@
 #include "compiler/ir/resolved_model.h"
 #include "compiler/sema/load_program.h"
 #include "compiler/sema/suggest.h"
+#include "runtime/catalogue/algorithm_catalogue.h"
 
 namespace cdpm::driver {
 namespace {
@@ -163,11 +164,11 @@ std::string EndName(const ir::Program& program, const ir::Application& app, cons
   return component.name + "." + variables->at(end.index).name;
 }
 
-std::string IntegratorName(const std::optional<ir::IntegratorChoice>& integrator, const char* unnamed) {
-  return integrator ? integrator->algorithm : unnamed;
+std::string IntegratorName(const std::optional<ir::IntegratorChoice>& integrator, std::string_view unnamed) {
+  return integrator ? integrator->algorithm : std::string(unnamed);
 }
 
-nlohmann::json IntegratorJson(const std::optional<ir::IntegratorChoice>& integrator, const char* unnamed) {
+nlohmann::json IntegratorJson(const std::optional<ir::IntegratorChoice>& integrator, std::string_view unnamed) {
   nlohmann::json properties = nlohmann::json::object();
   if (integrator) {
     for (const ir::PropertySetting& setting : integrator->properties) properties[setting.name] = setting.value;
@@ -187,8 +188,8 @@ std::optional<analysis::EvaluationForm> ComponentForm(const ir::Program& program
 
 void SummarizeApplication(const ir::Program& program, const ir::Application& app, DiagnosticEngine& diagnostics,
                           CheckResult& result) {
-  const std::string ode_algorithm = IntegratorName(app.ode_integrator, kDefaultOdeAlgorithm);
-  const std::string dae_algorithm = IntegratorName(app.dae_integrator, kDefaultDaeAlgorithm);
+  const std::string ode_algorithm = IntegratorName(app.ode_integrator, runtime::kDefaultOdeAlgorithm);
+  const std::string dae_algorithm = IntegratorName(app.dae_integrator, runtime::kDefaultDaeAlgorithm);
   std::string components_text;
   nlohmann::json components = nlohmann::json::array();
   for (const ir::Component& component : app.components) {
@@ -223,8 +224,8 @@ void SummarizeApplication(const ir::Program& program, const ir::Application& app
                                  {"fs", app.fs},
                                  {"stop_time", app.stop_time},
                                  {"adaptive_time_step", app.adaptive_time_step},
-                                 {"integrators", {{"ODE", IntegratorJson(app.ode_integrator, kDefaultOdeAlgorithm)},
-                                                  {"DAE", IntegratorJson(app.dae_integrator, kDefaultDaeAlgorithm)}}},
+                                 {"integrators", {{"ODE", IntegratorJson(app.ode_integrator, runtime::kDefaultOdeAlgorithm)},
+                                                  {"DAE", IntegratorJson(app.dae_integrator, runtime::kDefaultDaeAlgorithm)}}},
                                  {"components", components},
                                  {"connections", connections}});
 }

@@ -29,10 +29,6 @@ struct CommandEntry {
 
 std::vector<CommandEntry>& CommandTable();
 
-// The algorithms of an application that names no integrator of that kind.
-inline constexpr const char* kDefaultOdeAlgorithm = "RungeKutta4";
-inline constexpr const char* kDefaultDaeAlgorithm = "IDA";
-
 // -I DIR / --import-path DIR, repeatable: folders that imports are searched in
 // and may read from, besides the main file's folder (docs/language.md).
 inline void AddImportPathOption(CLI::App& command, std::vector<std::string>& folders) {

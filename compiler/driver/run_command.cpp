@@ -31,7 +31,7 @@
 #include "compiler/sema/load_program.h"
 #include "compiler/sema/suggest.h"
 #include "runtime/integrators/linear_algebra_memory.h"
-#include "runtime/integrators/property_settings.h"
+#include "runtime/catalogue/property_settings.h"
 #include "runtime/manager/simulator_manager.h"
 #include "runtime/output/csv_writer.h"
 #include "runtime/output/plot_writer.h"
@@ -262,12 +262,12 @@ struct Algorithms {
 
 std::vector<std::string> AlgorithmNames() {
   std::vector<std::string> names;
-  for (const AlgorithmInfo* info : AlgorithmRegistry::Instance().All()) names.push_back(info->name);
+  names = runtime::AlgorithmCatalogue::Instance().Names();
   return names;
 }
 
 std::optional<UsageError> FindAlgorithm(const std::string& name, const AlgorithmInfo*& info) {
-  info = AlgorithmRegistry::Instance().Find(name);
+  info = runtime::AlgorithmCatalogue::Instance().Find(name);
   if (info != nullptr) return std::nullopt;
   const std::vector<std::string> names = AlgorithmNames();
   return UsageError{"unknown integration algorithm " + Quoted(name) + sema::SuggestionSuffix(name, names) +
@@ -283,9 +283,9 @@ std::optional<UsageError> ChooseAlgorithms(const RunOptions& options, const ir::
     if (std::optional<UsageError> error = FindAlgorithm(options.solver, solver)) return error;
   }
   const auto choose = [&](AlgorithmChoice& choice, const std::optional<ir::IntegratorChoice>& integrator,
-                          AlgorithmKind kind, const char* unnamed) -> std::optional<UsageError> {
-    const std::string name = integrator ? integrator->algorithm : unnamed;
-    choice.info = solver != nullptr && solver->kind == kind ? solver : AlgorithmRegistry::Instance().Find(name);
+                          AlgorithmKind kind, std::string_view unnamed) -> std::optional<UsageError> {
+    const std::string name = integrator ? integrator->algorithm : std::string(unnamed);
+    choice.info = solver != nullptr && solver->kind == kind ? solver : runtime::AlgorithmCatalogue::Instance().Find(name);
     if (choice.info == nullptr) return UsageError{"this build has no integration algorithm " + Quoted(name)};
     if (!integrator) return std::nullopt;
     for (const ir::PropertySetting& setting : integrator->properties) {
@@ -297,8 +297,8 @@ std::optional<UsageError> ChooseAlgorithms(const RunOptions& options, const ir::
     }
     return std::nullopt;
   };
-  if (std::optional<UsageError> error = choose(algorithms.ode, app.ode_integrator, AlgorithmKind::Ode, kDefaultOdeAlgorithm)) return error;
-  return choose(algorithms.dae, app.dae_integrator, AlgorithmKind::Dae, kDefaultDaeAlgorithm);
+  if (std::optional<UsageError> error = choose(algorithms.ode, app.ode_integrator, AlgorithmKind::Ode, runtime::kDefaultOdeAlgorithm)) return error;
+  return choose(algorithms.dae, app.dae_integrator, AlgorithmKind::Dae, runtime::kDefaultDaeAlgorithm);
 }
 
 // ---- Compiling -----------------------------------------------------------
@@ -541,7 +541,7 @@ std::optional<UsageError> ComponentSetups(const RunTarget& target, const std::ve
     runtime::ComponentSetup setup;
     setup.name = target.components[i].name;
     setup.model = compiled[i].model;
-    setup.algorithm = choice.info->name;
+    setup.algorithm = choice.info;
     for (const ir::Override& value : target.components[i].overrides) {
       std::vector<runtime::ValueOverride> slots = FindSettable(model, value.target);
       if (slots.size() != 1) {
@@ -562,7 +562,7 @@ std::optional<UsageError> ComponentSetups(const RunTarget& target, const std::ve
 std::optional<UsageError> CheckSolverIsUsed(const RunOptions& options, const Algorithms& algorithms,
                                             const std::vector<CompiledComponent>& compiled) {
   if (options.solver.empty()) return std::nullopt;
-  const AlgorithmInfo* solver = AlgorithmRegistry::Instance().Find(options.solver);
+  const AlgorithmInfo* solver = runtime::AlgorithmCatalogue::Instance().Find(options.solver);
   const bool dae = solver->kind == AlgorithmKind::Dae;
   if ((dae ? algorithms.dae : algorithms.ode).used) return std::nullopt;
   const std::string problem = Quoted(solver->name) + " is " + (dae ? "a DAE" : "an ODE") +

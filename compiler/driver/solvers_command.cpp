@@ -11,8 +11,8 @@
 
 #include "compiler/driver/command.h"
 #include "compiler/driver/console.h"
-#include "runtime/integrators/algorithm_table.h"
-#include "runtime/integrators/integration_base.h"
+#include "runtime/catalogue/algorithm_table.h"
+#include "runtime/catalogue/algorithm_catalogue.h"
 
 namespace cdpm::driver {
 namespace {
@@ -65,7 +65,7 @@ nlohmann::json AlgorithmJson(const AlgorithmInfo& info) {
 }
 
 int PrintSolvers(bool json) {
-  const std::vector<const AlgorithmInfo*> algorithms = runtime::AlgorithmRegistry::Instance().All();
+  const std::vector<const AlgorithmInfo*> algorithms = runtime::AlgorithmCatalogue::Instance().All();
   if (json) {
     nlohmann::json list = nlohmann::json::array();
     for (const AlgorithmInfo* info : algorithms) list.push_back(AlgorithmJson(*info));

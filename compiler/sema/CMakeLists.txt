@@ -11,5 +11,5 @@ add_library(cdpm_sema
   parameter_order.cpp
   resolve_program.cpp
   suggest.cpp)
-target_link_libraries(cdpm_sema PUBLIC cdpm_options cdpm_ir cdpm_diagnostics PRIVATE cdpm_parse cdpm_integrators)
+target_link_libraries(cdpm_sema PUBLIC cdpm_options cdpm_ir cdpm_diagnostics PRIVATE cdpm_parse cdpm_catalogue)
 target_compile_definitions(cdpm_sema PRIVATE CDPM_STDLIB_DIR="${CDPM_STDLIB_DIR}")

@@ -8,8 +8,7 @@
 #include "compiler/sema/expr_lowering.h"
 #include "compiler/sema/limits.h"
 #include "compiler/sema/suggest.h"
-#include "runtime/integrators/integration_base.h"
-#include "runtime/manager/time_grid.h"
+#include "runtime/catalogue/algorithm_catalogue.h"
 
 namespace cdpm::sema {
 namespace {
@@ -184,13 +183,11 @@ class ApplicationResolver {
   }
 
   void ResolveIntegrator(const ast::Integrator& integrator) {
-    const runtime::AlgorithmRegistry& registry = runtime::AlgorithmRegistry::Instance();
-    const AlgorithmInfo* info = registry.Find(integrator.algorithm.text);
+    const runtime::AlgorithmCatalogue& catalogue = runtime::AlgorithmCatalogue::Instance();
+    const AlgorithmInfo* info = catalogue.Find(integrator.algorithm.text);
     if (!info) {
-      std::vector<std::string> names;
-      for (const AlgorithmInfo* known : registry.All()) names.push_back(known->name);
       diagnostics_.Emit(integrator.algorithm.span, DiagnosticId::UnknownIntegrator, integrator.algorithm.text,
-                        SuggestionSuffix(integrator.algorithm.text, names));
+                        SuggestionSuffix(integrator.algorithm.text, catalogue.Names()));
       return;
     }
     bool ode = info->kind == AlgorithmKind::Ode;
@@ -216,7 +213,7 @@ class ApplicationResolver {
   // The algorithms that have property `id`, or that have properties at all when it is not one.
   static std::string AlgorithmsWith(std::optional<PropertyId> id) {
     std::vector<std::string> names;
-    for (const AlgorithmInfo* info : runtime::AlgorithmRegistry::Instance().All()) {
+    for (const AlgorithmInfo* info : runtime::AlgorithmCatalogue::Instance().All()) {
       if (id ? info->Accepts(*id) : !info->properties.empty()) names.push_back(info->name);
     }
     return id ? "it is a property of " + JoinNames(names) : "algorithms with properties: " + JoinNames(names);

@@ -1,8 +1,4 @@
 add_library(cdpm_integrators
-  algorithm_info.cpp
-  algorithm_table.cpp
-  builtin_algorithms.cpp
-  property_settings.cpp
   registry.cpp
   solver_failure.cpp
   linear_algebra_memory.cpp
@@ -22,7 +18,7 @@ add_library(cdpm_integrators
   cvode_adams.cpp
   cvode_bdf.cpp
   ida.cpp)
-target_link_libraries(cdpm_integrators PUBLIC cdpm_options cdpm_runtime_model PRIVATE Boost::headers cdpm_sundials)
+target_link_libraries(cdpm_integrators PUBLIC cdpm_options cdpm_catalogue cdpm_runtime_model PRIVATE Boost::headers cdpm_sundials)
 # uBLAS range checks make Rosenbrock4 many times slower and only guard uBLAS's own indexing.
 target_compile_definitions(cdpm_integrators PRIVATE BOOST_UBLAS_NDEBUG)
 # Boost 1.74's uBLAS calls std::allocator::construct, which C++20 removed;

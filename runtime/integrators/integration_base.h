@@ -12,21 +12,11 @@
 #include <string_view>
 #include <vector>
 
-#include "runtime/integrators/algorithm_info.h"
+#include "runtime/catalogue/algorithm_catalogue.h"
+#include "runtime/catalogue/property_settings.h"
 #include "runtime/model/model_instance.h"
 
 namespace cdpm::runtime {
-
-// CDPSim's properties with their defaults (see docs/solvers.md).
-struct Properties {
-  double relative_tolerance = 1e-6;
-  double absolute_tolerance = 1e-8;
-  double min_time_step = 0;  // 0: the solver's own default
-  double max_time_step = 0;  // 0: the SimulatorManager's maximum
-  int max_order = 0;         // 0, or above the method's maximum: the maximum
-  long max_num_steps = 500;
-  bool stability_limit_detection = false;
-};
 
 struct StepLimits {
   double time_step = 0.001;        // SimulatorManager TimeStep: the sync and fixed step
@@ -93,24 +83,25 @@ class IntegrationBase {
 
 using AlgorithmFactory = std::function<std::unique_ptr<IntegrationBase>()>;
 
-// Algorithms by name (case-insensitive). The built-in ones are registered on
-// first use; a user's algorithm registers itself with an AlgorithmRegistrar.
+// The code that runs each algorithm of the catalogue. The built-in ones are
+// registered on first use; a user's algorithm registers itself, its entry in
+// the catalogue and its factory, with an AlgorithmRegistrar.
 class AlgorithmRegistry {
  public:
   static AlgorithmRegistry& Instance();
 
-  void Register(AlgorithmInfo info, AlgorithmFactory factory);
-  const AlgorithmInfo* Find(std::string_view name) const;
-  std::unique_ptr<IntegrationBase> Create(std::string_view name) const;
-  std::vector<const AlgorithmInfo*> All() const;  // in registration order
+  const AlgorithmInfo& Register(AlgorithmInfo info, AlgorithmFactory factory);
+  // For an entry of AlgorithmCatalogue::Instance(); null for one without code.
+  std::unique_ptr<IntegrationBase> Create(const AlgorithmInfo& info) const;
+  std::unique_ptr<IntegrationBase> Create(std::string_view name) const;  // case-insensitive
 
  private:
   AlgorithmRegistry();
-  struct Entry {
-    AlgorithmInfo info;
-    AlgorithmFactory factory;
+  struct Factory {
+    const AlgorithmInfo* info;
+    AlgorithmFactory make;
   };
-  std::vector<Entry> entries_;
+  std::vector<Factory> factories_;
 };
 
 template <typename Algorithm>

@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "runtime/integrators/algorithm_info.h"
+#include "runtime/catalogue/algorithm_info.h"
 #include "runtime/model/compiled_model.h"
 
 namespace cdpm::runtime {

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "cdpm/check.h"
 #include "runtime/integrators/linear_algebra_memory.h"
 #include "runtime/integrators/solver_failure.h"
 #include "runtime/manager/realtime_pacer.h"
@@ -121,8 +122,8 @@ std::optional<std::string> SimulatorManager::AddComponent(ComponentSetup setup) 
   auto component = std::make_unique<Component>();
   const CompiledModel& model = *setup.model;
   const std::string who = setup.name.empty() ? "model '" + model.name + "'" : "component '" + setup.name + "'";
-  component->info = AlgorithmRegistry::Instance().Find(setup.algorithm);
-  if (component->info == nullptr) return "unknown integration algorithm '" + setup.algorithm + "'";
+  CDPM_CHECK(setup.algorithm != nullptr, "a component is set up without an algorithm");
+  component->info = setup.algorithm;
   const bool wants_dae = component->info->kind == AlgorithmKind::Dae;
   if (wants_dae != model.dae) {
     return who + " is " + (model.dae ? "a DAE" : "an ODE") + " but '" + component->info->name + "' is " +
@@ -133,7 +134,7 @@ std::optional<std::string> SimulatorManager::AddComponent(ComponentSetup setup) 
           CheckDenseMatrixMemory(*component->info, who, model.unknown_count, sparse, AvailableMemoryBytes())) {
     return error;
   }
-  component->integrator = AlgorithmRegistry::Instance().Create(component->info->name);
+  component->integrator = AlgorithmRegistry::Instance().Create(*component->info);
   if (component->integrator == nullptr) {
     return "integration algorithm '" + component->info->name + "' is not available in this build";
   }

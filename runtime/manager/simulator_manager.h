@@ -51,7 +51,7 @@ struct ValueOverride {
 struct ComponentSetup {
   std::string name;  // prefixes the result columns ("pend.theta"); empty: no prefix
   std::shared_ptr<const CompiledModel> model;
-  std::string algorithm;  // a registered algorithm's name
+  const AlgorithmInfo* algorithm = nullptr;  // an entry of AlgorithmCatalogue::Instance()
   Properties properties;
   std::vector<ValueOverride> overrides;
 };

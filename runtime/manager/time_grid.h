@@ -7,6 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "runtime/catalogue/algorithm_catalogue.h"
+
 namespace cdpm::runtime {
 
 struct TimingSettings {
@@ -47,9 +49,6 @@ class TimeGrid {
   std::int64_t steps_per_cycle_ = 1;
   std::int64_t steps_per_output_ = 1;
 };
-
-// Beyond 2^53 steps, step indices stop being exact doubles.
-inline constexpr double kMaxTimeSteps = 9007199254740992.0;
 
 // Relative rounding allowed when a period must be a whole number of TimeSteps.
 inline constexpr double kGridRounding = 1e-9;

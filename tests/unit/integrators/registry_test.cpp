@@ -4,9 +4,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "runtime/integrators/algorithm_table.h"
+#include "runtime/catalogue/algorithm_table.h"
 #include "runtime/integrators/integration_base.h"
-#include "runtime/integrators/property_settings.h"
+#include "runtime/catalogue/property_settings.h"
 #include "tests/unit/integrators/integrator_harness.h"
 #include "tests/unit/integrators/test_models.h"
 
@@ -17,14 +17,14 @@ using namespace cdpm::runtime;
 using ::testing::HasSubstr;
 
 const AlgorithmInfo& InfoOf(std::string_view name) {
-  const AlgorithmInfo* info = AlgorithmRegistry::Instance().Find(name);
+  const AlgorithmInfo* info = AlgorithmCatalogue::Instance().Find(name);
   EXPECT_NE(info, nullptr) << name;
   return *info;
 }
 
 TEST(Registry, ListsTheElevenAlgorithmsInTableOrder) {
   std::vector<std::string> names;
-  for (const AlgorithmInfo* info : AlgorithmRegistry::Instance().All()) names.push_back(info->name);
+  for (const AlgorithmInfo* info : AlgorithmCatalogue::Instance().All()) names.push_back(info->name);
   const std::vector<std::string> expected = {"Euler",      "Heun",        "RungeKutta4", "BulirschStoer",
                                              "CashKarp",   "DormandPrince", "Fehlberg78", "Rosenbrock4",
                                              "CvodeAdams", "CvodeBDF",    "IDA"};
@@ -36,9 +36,9 @@ TEST(Registry, ListsTheElevenAlgorithmsInTableOrder) {
 TEST(Registry, FindsNamesIgnoringCase) {
   EXPECT_EQ(InfoOf("cvodebdf").name, "CvodeBDF");
   EXPECT_EQ(InfoOf("RUNGEKUTTA4").name, "RungeKutta4");
-  EXPECT_EQ(AlgorithmRegistry::Instance().Find("RungeKutta5"), nullptr);
+  EXPECT_EQ(AlgorithmCatalogue::Instance().Find("RungeKutta5"), nullptr);
   EXPECT_EQ(AlgorithmRegistry::Instance().Create("NoSuchAlgorithm"), nullptr);
-  for (const AlgorithmInfo* info : AlgorithmRegistry::Instance().All()) {
+  for (const AlgorithmInfo* info : AlgorithmCatalogue::Instance().All()) {
     std::unique_ptr<IntegrationBase> algorithm = AlgorithmRegistry::Instance().Create(info->name);
     ASSERT_NE(algorithm, nullptr) << info->name;
     EXPECT_EQ(algorithm->Info().name, info->name);

@@ -5,21 +5,21 @@
 
 #include <cmath>
 
-#include "runtime/integrators/algorithm_table.h"
+#include "runtime/catalogue/algorithm_table.h"
 #include "tests/unit/integrators/integrator_harness.h"
 #include "tests/unit/integrators/test_models.h"
 
 namespace cdpm::test {
 namespace {
 
-using runtime::AlgorithmRegistry;
+using runtime::AlgorithmCatalogue;
 
 TEST(UserAlgorithm, RegistersItselfAfterTheBuiltIns) {
-  const runtime::AlgorithmInfo* info = AlgorithmRegistry::Instance().Find("midpoint");
+  const runtime::AlgorithmInfo* info = AlgorithmCatalogue::Instance().Find("midpoint");
   ASSERT_NE(info, nullptr);
   EXPECT_EQ(info->name, "Midpoint");
-  EXPECT_EQ(AlgorithmRegistry::Instance().All().size(), 12u);
-  EXPECT_EQ(AlgorithmRegistry::Instance().All().back(), info);
+  EXPECT_EQ(AlgorithmCatalogue::Instance().All().size(), 12u);
+  EXPECT_EQ(AlgorithmCatalogue::Instance().All().back(), info);
   EXPECT_EQ(runtime::AlgorithmTableRow(*info)[0], "Midpoint (user)");
 }
 

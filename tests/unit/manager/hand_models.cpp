@@ -97,7 +97,7 @@ ComponentSetup Component(std::string name, std::shared_ptr<const CompiledModel> 
   ComponentSetup setup;
   setup.name = std::move(name);
   setup.model = std::move(model);
-  setup.algorithm = std::move(algorithm);
+  setup.algorithm = AlgorithmCatalogue::Instance().Find(algorithm);
   return setup;
 }
 

@@ -416,8 +416,6 @@ TEST(SimulatorManager, RealTimeCountsOverrunningCyclesAsNotRealTime) {
 }
 
 TEST(SimulatorManager, SetupRejectsInconsistentApplications) {
-  EXPECT_NE(SetupError(Timing(0.001, 100, 1), {Component("", Ramp(), "NoSuchMethod")}).find("unknown integration algorithm"),
-            std::string::npos);
   EXPECT_NE(SetupError(Timing(0.001, 100, 1), {Component("", Ramp(), "IDA")}).find("is an ODE but 'IDA' is a DAE"),
             std::string::npos);
   const Route first{0, Source::Unknown, 0, 1, 0};

@@ -1,4 +1,4 @@
-#include "runtime/integrators/property_settings.h"
+#include "runtime/catalogue/property_settings.h"
 
 #include <cmath>
 #include <cstdio>

@@ -8,9 +8,20 @@
 #include <string>
 #include <string_view>
 
-#include "runtime/integrators/integration_base.h"
+#include "runtime/catalogue/algorithm_info.h"
 
 namespace cdpm::runtime {
+
+// CDPSim's properties with their defaults (see docs/solvers.md).
+struct Properties {
+  double relative_tolerance = 1e-6;
+  double absolute_tolerance = 1e-8;
+  double min_time_step = 0;  // 0: the solver's own default
+  double max_time_step = 0;  // 0: the SimulatorManager's maximum
+  int max_order = 0;         // 0, or above the method's maximum: the maximum
+  long max_num_steps = 500;
+  bool stability_limit_detection = false;
+};
 
 // Checks a value against the property's range (tolerances > 0, MaxOrder an
 // integer >= 0, MaxNumSteps an integer > 0, StabilityLimitDetection 0 or 1, ...).

@@ -1,4 +1,4 @@
-#include "runtime/integrators/algorithm_info.h"
+#include "runtime/catalogue/algorithm_info.h"
 
 #include <algorithm>
 #include <array>

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "runtime/integrators/algorithm_info.h"
+#include "runtime/catalogue/algorithm_info.h"
 
 namespace cdpm::runtime {
 

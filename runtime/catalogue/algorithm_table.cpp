@@ -1,6 +1,6 @@
-#include "runtime/integrators/algorithm_table.h"
+#include "runtime/catalogue/algorithm_table.h"
 
-#include "runtime/integrators/property_settings.h"
+#include "runtime/catalogue/property_settings.h"
 
 namespace cdpm::runtime {
 
