@@ -13,6 +13,16 @@ constexpr DiagnosticKind kKinds[] = {
 
 const DiagnosticKind& KindOf(DiagnosticId id) { return kKinds[static_cast<std::size_t>(id)]; }
 
+bool IsUsageError(DiagnosticId id) {
+  switch (id) {
+#define CDPM_DIAGNOSTIC(id, severity, text) case DiagnosticId::id:
+#include "compiler/diagnostics/kinds/usage.def"
+#undef CDPM_DIAGNOSTIC
+      return true;
+    default: return false;
+  }
+}
+
 std::string_view SeverityName(Severity severity) {
   switch (severity) {
     case Severity::Note: return "note";

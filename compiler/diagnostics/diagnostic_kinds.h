@@ -24,4 +24,7 @@ struct DiagnosticKind {
 const DiagnosticKind& KindOf(DiagnosticId id);
 std::string_view SeverityName(Severity severity);
 
+// Declared in kinds/usage.def: a command line the driver cannot carry out (exit 2).
+bool IsUsageError(DiagnosticId id);
+
 }  // namespace cdpm

@@ -24,7 +24,7 @@
 #include "compiler/analysis/node_names.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/driver/command.h"
-#include "compiler/driver/component_analysis.h"
+#include "compiler/link/component_analysis.h"
 #include "compiler/driver/console.h"
 #include "compiler/ir/resolved_model.h"
 #include "compiler/sema/load_program.h"
@@ -53,28 +53,23 @@ struct CheckResult {
   std::vector<std::string> summaries;
   nlohmann::json models = nlohmann::json::array();
   nlohmann::json applications = nlohmann::json::array();
-  std::string usage_error;  // --model or --app names nothing in the file
+  bool nothing_named = false;  // --model or --app names nothing in the file
 };
 
 
 // Whether the main file can be read, or the reason it cannot. LoadProgram
 // reads it (and its imports); this tells a usage error from a model error.
-bool CheckReadable(const std::string& path, std::string& reason) {
+bool CheckReadable(const std::string& path, DiagnosticEngine& diagnostics) {
   std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    reason = "it is a directory";
+  const auto refuse = [&](const std::string& reason) {
+    diagnostics.Emit(SourceSpan{}, DiagnosticId::CannotReadFile, path, reason);
     return false;
-  }
+  };
+  if (std::filesystem::is_directory(path, error)) return refuse("it is a directory");
   std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (!error && size > kMaxSourceBytes) {
-    reason = "the file is larger than the 64 MiB limit for source files";
-    return false;
-  }
+  if (!error && size > kMaxSourceBytes) return refuse("the file is larger than the 64 MiB limit for source files");
   std::ifstream stream(path, std::ios::binary);
-  if (!stream) {
-    reason = std::strerror(errno);
-    return false;
-  }
+  if (!stream) return refuse(std::strerror(errno));
   return true;
 }
 
@@ -180,8 +175,8 @@ nlohmann::json IntegratorJson(const std::optional<ir::IntegratorChoice>& integra
 std::optional<analysis::EvaluationForm> ComponentForm(const ir::Program& program, const ir::Component& component,
                                                       DiagnosticEngine& diagnostics) {
   std::optional<analysis::AnalysedModel> analysed =
-      AnalyseComponent(program.models.at(component.model), component.solver_type, component.solver_type_span,
-                       PassOn::ErrorsOnly, diagnostics);
+      link::AnalyseComponent(program.models.at(component.model), component.solver_type, component.solver_type_span,
+                       link::PassOn::ErrorsOnly, diagnostics);
   if (!analysed) return std::nullopt;
   return analysed->form;
 }
@@ -233,9 +228,9 @@ void SummarizeApplication(const ir::Program& program, const ir::Application& app
 // What `check` reports on: the application or model named, or everything
 // in the checked file itself (imported ones are resolved, and their errors
 // shown, but not reported on). An application brings its components' models.
-std::optional<std::string> Select(const CheckOptions& options, const ir::Program& program,
-                                  std::vector<const ir::ResolvedModel*>& models,
-                                  std::vector<const ir::Application*>& applications) {
+// False after reporting that --model or --app names nothing in the file.
+bool Select(const CheckOptions& options, const ir::Program& program, std::vector<const ir::ResolvedModel*>& models,
+            std::vector<const ir::Application*>& applications, DiagnosticEngine& diagnostics) {
   const auto add_model = [&](const ir::ResolvedModel& model) {
     if (std::find(models.begin(), models.end(), &model) == models.end()) models.push_back(&model);
   };
@@ -246,9 +241,11 @@ std::optional<std::string> Select(const CheckOptions& options, const ir::Program
       if (app.name != options.app) continue;
       applications.push_back(&app);
       for (const ir::Component& component : app.components) add_model(program.models.at(component.model));
-      return std::nullopt;
+      return true;
     }
-    return "no application '" + options.app + "' in '" + options.file + "'" + sema::SuggestionSuffix(options.app, names);
+    diagnostics.Emit(SourceSpan{}, DiagnosticId::NoSuchApplication, options.app, options.file,
+                     sema::SuggestionSuffix(options.app, names));
+    return false;
   }
   if (!options.model.empty()) {
     std::vector<std::string> names;
@@ -256,9 +253,11 @@ std::optional<std::string> Select(const CheckOptions& options, const ir::Program
       names.push_back(model.name);
       if (model.name != options.model) continue;
       add_model(model);
-      return std::nullopt;
+      return true;
     }
-    return "no model '" + options.model + "' in '" + options.file + "'" + sema::SuggestionSuffix(options.model, names);
+    diagnostics.Emit(SourceSpan{}, DiagnosticId::NoSuchModel, options.model, options.file,
+                     sema::SuggestionSuffix(options.model, names));
+    return false;
   }
   for (const ir::ResolvedModel& model : program.models) {
     if (model.in_main_file) add_model(model);
@@ -266,15 +265,15 @@ std::optional<std::string> Select(const CheckOptions& options, const ir::Program
   for (const ir::Application& app : program.applications) {
     if (app.in_main_file) applications.push_back(&app);
   }
-  return std::nullopt;
+  return true;
 }
 
 CheckResult Summarize(const CheckOptions& options, const ir::Program& program, DiagnosticEngine& diagnostics) {
   CheckResult result;
   std::vector<const ir::ResolvedModel*> models;
   std::vector<const ir::Application*> applications;
-  if (std::optional<std::string> error = Select(options, program, models, applications)) {
-    result.usage_error = *error;
+  if (!Select(options, program, models, applications, diagnostics)) {
+    result.nothing_named = true;
     return result;
   }
   for (const ir::ResolvedModel* model : models) SummarizeModel(options, *model, diagnostics, result);
@@ -290,11 +289,10 @@ CheckResult LoadAndCheck(const CheckOptions& options, SourceManager& sources, Di
   return program ? Summarize(options, *program, diagnostics) : CheckResult{};
 }
 
-bool StderrWantsColor() { return isatty(STDERR_FILENO) == 1 && std::getenv("NO_COLOR") == nullptr; }
 
 // False when standard output could not be written (the error is printed).
 bool Report(const CheckOptions& options, const CheckResult& result, const DiagnosticEngine& diagnostics) {
-  RenderConsole(diagnostics, std::cerr, ConsoleStyle{StderrWantsColor()});
+  RenderDiagnostics(diagnostics);
   std::ostringstream out;
   if (options.json) {
     nlohmann::json report = {
@@ -312,18 +310,15 @@ bool Report(const CheckOptions& options, const CheckResult& result, const Diagno
 int RunCheck(const CheckOptions& options) {
   SourceManager sources;
   DiagnosticEngine diagnostics(sources);
-  std::string reason;
-  if (!CheckReadable(options.file, reason)) {
-    diagnostics.Emit(SourceSpan{}, DiagnosticId::CannotReadFile, options.file, reason);
+  if (!CheckReadable(options.file, diagnostics)) {
     if (!Report(options, {}, diagnostics)) return kExitUsage;
     // A file that exists but is too large is bad input; one that cannot be opened is a usage error.
     std::error_code error;
     return std::filesystem::is_regular_file(options.file, error) ? kExitModelErrors : kExitUsage;
   }
   CheckResult result = LoadAndCheck(options, sources, diagnostics);
-  if (!result.usage_error.empty()) {
-    RenderConsole(diagnostics, std::cerr, ConsoleStyle{StderrWantsColor()});
-    PrintError(result.usage_error);
+  if (result.nothing_named) {
+    RenderDiagnostics(diagnostics);
     return kExitUsage;
   }
   if (!Report(options, result, diagnostics)) return kExitUsage;

@@ -3,35 +3,36 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
 
+#include "compiler/diagnostics/render.h"
+
 namespace cdpm::driver {
 
-namespace {
-
-void PrintLine(std::string_view severity, std::string_view message) {
-  std::cerr << "cdpm: " << severity << ": " << message << '\n';
+void PrintLine(Severity severity, std::string_view message) {
+  std::cerr << "cdpm: " << SeverityName(severity) << ": " << EscapeControlCharacters(message) << '\n';
 }
-
-}  // namespace
-
-void PrintError(std::string_view message) { PrintLine("error", message); }
-void PrintWarning(std::string_view message) { PrintLine("warning", message); }
-void PrintNote(std::string_view message) { PrintLine("note", message); }
 
 bool WriteStandardOutput(std::string_view text) {
   while (!text.empty()) {
     const ssize_t written = write(STDOUT_FILENO, text.data(), text.size());
     if (written < 0) {
       if (errno == EINTR) continue;
-      PrintError(std::string("cannot write to standard output: ") + std::strerror(errno));
+      Report(DiagnosticId::CannotWriteStandardOutput, std::strerror(errno));
       return false;
     }
     text.remove_prefix(static_cast<std::size_t>(written));
   }
   return true;
+}
+
+bool StderrWantsColor() { return isatty(STDERR_FILENO) == 1 && std::getenv("NO_COLOR") == nullptr; }
+
+void RenderDiagnostics(const DiagnosticEngine& diagnostics) {
+  RenderConsole(diagnostics, std::cerr, ConsoleStyle{StderrWantsColor()});
 }
 
 }  // namespace cdpm::driver

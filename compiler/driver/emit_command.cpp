@@ -34,30 +34,31 @@ struct EmitOptions {
   std::string object;
 };
 
-bool StderrWantsColor() { return isatty(STDERR_FILENO) == 1 && std::getenv("NO_COLOR") == nullptr; }
-
-int UsageError(const std::string& message) {
-  PrintError(message);
+// A usage error of kinds/usage.def, printed; the exit code.
+template <typename... Args>
+int Refuse(DiagnosticId id, Args&&... args) {
+  Report(id, std::forward<Args>(args)...);
   return kExitUsage;
 }
 
 // The object file appears whole or not at all: a failed write leaves no truncated object.
 int WriteObject(const std::string& path, const std::string& bytes) {
   runtime::ReplacementFile file;
-  if (std::optional<std::string> reason = file.Open(path)) return UsageError("cannot write '" + path + "': " + *reason);
+  if (std::optional<std::string> reason = file.Open(path)) return Refuse(DiagnosticId::CannotWriteFile, path, *reason);
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t written = write(file.fd(), bytes.data() + done, bytes.size() - done);
     if (written < 0 && errno == EINTR) continue;
-    if (written < 0) return UsageError("cannot write '" + path + "': " + std::strerror(errno));
+    if (written < 0) return Refuse(DiagnosticId::CannotWriteFile, path, std::strerror(errno));
     done += static_cast<std::size_t>(written);
   }
-  if (std::optional<std::string> reason = file.Commit()) return UsageError("cannot write '" + path + "': " + *reason);
+  if (std::optional<std::string> reason = file.Commit()) return Refuse(DiagnosticId::CannotWriteFile, path, *reason);
   return kExitSuccess;
 }
 
 // The model to emit, or a usage error naming the choices.
-std::optional<std::size_t> ChooseModel(const ir::Program& program, const EmitOptions& options, std::string& error) {
+std::optional<std::size_t> ChooseModel(const ir::Program& program, const EmitOptions& options,
+                                       DiagnosticEngine& diagnostics) {
   std::vector<std::size_t> candidates;
   std::string names;
   for (std::size_t k = 0; k < program.models.size(); ++k) {
@@ -68,35 +69,38 @@ std::optional<std::size_t> ChooseModel(const ir::Program& program, const EmitOpt
     names += (names.empty() ? "'" : ", '") + model.name + "'";
   }
   if (!options.model.empty()) {
-    error = "no model '" + options.model + "' in '" + options.file + "'" + (names.empty() ? "" : "; models: " + names);
+    diagnostics.Emit(SourceSpan{}, DiagnosticId::NoSuchModelToEmit, options.model, options.file,
+                     names.empty() ? "" : "; models: " + names);
     return std::nullopt;
   }
   if (candidates.size() == 1) return candidates.front();
-  error = candidates.empty() ? "'" + options.file + "' has no model to emit"
-                             : "'" + options.file + "' holds several models; choose one with --model NAME (" + names + ")";
+  if (candidates.empty()) {
+    diagnostics.Emit(SourceSpan{}, DiagnosticId::NoModelToEmit, options.file);
+  } else {
+    diagnostics.Emit(SourceSpan{}, DiagnosticId::SeveralModelsToEmit, options.file, names);
+  }
   return std::nullopt;
 }
 
 int RunEmit(const EmitOptions& options) {
   int outputs = (options.llvm ? 1 : 0) + (options.assembly ? 1 : 0) + (options.object.empty() ? 0 : 1);
-  if (outputs != 1) return UsageError("choose exactly one of --llvm, --asm and --obj OUT.o");
+  if (outputs != 1) return Refuse(DiagnosticId::ChooseOneEmitOutput);
   std::error_code filesystem_error;
   if (!std::filesystem::is_regular_file(options.file, filesystem_error))
-    return UsageError("cannot read '" + options.file + "': no such file");
+    return Refuse(DiagnosticId::CannotReadFile, options.file, "no such file");
 
   SourceManager sources;
   DiagnosticEngine diagnostics(sources);
-  auto report = [&] { RenderConsole(diagnostics, std::cerr, ConsoleStyle{StderrWantsColor()}); };
+  auto report = [&] { RenderDiagnostics(diagnostics); };
   std::optional<ir::Program> program = sema::LoadProgram(options.file, sources, diagnostics, {{}, options.import_dirs});
   if (!program) {
     report();
     return kExitModelErrors;
   }
-  std::string choice_error;
-  std::optional<std::size_t> chosen = ChooseModel(*program, options, choice_error);
+  std::optional<std::size_t> chosen = ChooseModel(*program, options, diagnostics);
   if (!chosen) {
     report();
-    return UsageError(choice_error);
+    return kExitUsage;
   }
   const ir::ResolvedModel& model = program->models[*chosen];
   std::optional<analysis::AnalysedModel> analysed = analysis::Analyse(model, ir::SolverType::Auto, diagnostics);

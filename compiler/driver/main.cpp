@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     if (error.get_exit_code() != 0) {
       if (std::optional<std::string> message = UnknownWordMessage(app, argc, argv)) {
-        PrintError(*message);
+        Report(cdpm::DiagnosticId::UnknownCommandWord, *message);
         return kExitUsage;
       }
     }
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
   }
   // --help and --version print through std::cout: their last write is checked here.
   if (!std::cout.flush() || std::fflush(stdout) != 0) {
-    PrintError(std::string("cannot write to standard output: ") + std::strerror(errno));
+    Report(cdpm::DiagnosticId::CannotWriteStandardOutput, std::strerror(errno));
     return kExitUsage;
   }
   return exit_code;

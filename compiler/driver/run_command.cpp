@@ -22,16 +22,12 @@
 
 #include <fmt/format.h>
 
-#include "compiler/analysis/analyse.h"
-#include "compiler/jit/compile_model.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/driver/command.h"
-#include "compiler/driver/component_analysis.h"
 #include "compiler/driver/console.h"
+#include "compiler/link/link_application.h"
 #include "compiler/sema/load_program.h"
 #include "compiler/sema/suggest.h"
-#include "runtime/integrators/linear_algebra_memory.h"
-#include "runtime/catalogue/property_settings.h"
 #include "runtime/manager/simulator_manager.h"
 #include "runtime/output/csv_writer.h"
 #include "runtime/output/plot_writer.h"
@@ -39,10 +35,6 @@
 
 namespace cdpm::driver {
 namespace {
-
-using runtime::AlgorithmInfo;
-using runtime::AlgorithmKind;
-using runtime::AlgorithmRegistry;
 
 // A run interrupted by signal N exits with 128 + N, as shells report it.
 constexpr int kExitSignalBase = 128;
@@ -66,10 +58,13 @@ struct RunOptions {
   std::string plot_vars;
 };
 
-// A usage error (exit 2), with the message to print.
-struct UsageError {
-  std::string message;
-};
+std::optional<ir::SolverType> SolverTypeNamed(const std::string& name) {
+  static const std::map<std::string, ir::SolverType> kTypes = {
+      {"Auto", ir::SolverType::Auto}, {"ODE", ir::SolverType::Ode}, {"DAE", ir::SolverType::Dae}};
+  auto type = kTypes.find(name);
+  if (type == kTypes.end()) return std::nullopt;
+  return type->second;
+}
 
 // The signal that interrupted the run, 0 until one does; then the read end of
 // g_interrupt_pipe becomes readable, to wake a real-time sleep at once.
@@ -85,511 +80,9 @@ extern "C" void OnInterrupt(int signal) {
   }
 }
 
-bool StderrWantsColor() { return isatty(STDERR_FILENO) == 1 && std::getenv("NO_COLOR") == nullptr; }
-
-std::string Quoted(const std::string& text) { return "'" + text + "'"; }
-
-std::string JoinQuoted(const std::vector<std::string>& names) {
-  std::string list;
-  for (const std::string& name : names) list += (list.empty() ? "" : ", ") + Quoted(name);
-  return list;
-}
-
-// A decimal number as the language writes one, with an optional sign: "+1",
-// "-2.5e3". A value below the smallest double reads as 0 or a subnormal, as a
-// literal does; one beyond the largest is refused.
-std::optional<double> ParseNumber(const std::string& text, std::string& problem) {
-  const bool signed_plus = !text.empty() && text.front() == '+';
-  const std::string_view digits = std::string_view(text).substr(signed_plus ? 1 : 0);
-  double value = 0;
-  const char* end = digits.data() + digits.size();
-  const std::from_chars_result parsed = std::from_chars(digits.data(), end, value, std::chars_format::general);
-  const bool malformed = digits.empty() || digits.front() == '+' || parsed.ptr != end ||
-                         (parsed.ec != std::errc() && parsed.ec != std::errc::result_out_of_range);
-  if (malformed) {
-    problem = "is not a number";
-    return std::nullopt;
-  }
-  if (parsed.ec == std::errc::result_out_of_range) {
-    value = std::strtod(std::string(digits).c_str(), nullptr);
-    if (std::isinf(value)) {
-      problem = "is too large for a double";
-      return std::nullopt;
-    }
-  }
-  if (!std::isfinite(value)) {
-    problem = "is not a finite number";
-    return std::nullopt;
-  }
-  return value;
-}
-
-// "NAME=VALUE" split and the value parsed; what went wrong otherwise.
-// `true` and `false` stand for 1 and 0, as in an application's settings.
-std::optional<UsageError> SplitAssignment(const std::string& option, const std::string& text, std::string& name,
-                                          double& value) {
-  const std::size_t equals = text.find('=');
-  if (equals == std::string::npos || equals == 0) {
-    return UsageError{option + " expects NAME=VALUE, not " + Quoted(text)};
-  }
-  name = text.substr(0, equals);
-  const std::string written = text.substr(equals + 1);
-  const std::string value_text = written == "true" ? "1" : written == "false" ? "0" : written;
-  std::string problem;
-  const std::optional<double> number = ParseNumber(value_text, problem);
-  if (!number) {
-    if (option == "--set" && runtime::FindProperty(name) == runtime::PropertyId::StabilityLimitDetection) {
-      return UsageError{"--set " + Quoted(text) + ": " + name + " must be true or false, not " + Quoted(written)};
-    }
-    return UsageError{option + " " + Quoted(text) + ": " + Quoted(written) + " " + problem};
-  }
-  value = *number;
-  return std::nullopt;
-}
-
-// ---- Choosing what to run -------------------------------------------------
-
-// One component of the run, before compilation.
-struct PlannedComponent {
-  std::string name;  // empty for a single model run
-  std::uint32_t model = 0;
-  ir::SolverType solver_type = ir::SolverType::Auto;
-  SourceSpan solver_type_span;  // where the application chose solver_type; invalid otherwise
-  std::vector<ir::Override> overrides;
-};
-
-struct RunTarget {
-  const ir::Application* application = nullptr;  // null: a model in the default application
-  ir::Application default_application;
-  std::vector<PlannedComponent> components;
-};
-
-std::vector<std::string> MainFileNames(const ir::Program& program, bool applications) {
-  std::vector<std::string> names;
-  if (applications) {
-    for (const ir::Application& app : program.applications) {
-      if (app.in_main_file) names.push_back(app.name);
-    }
-  } else {
-    for (const ir::ResolvedModel& model : program.models) {
-      if (model.in_main_file) names.push_back(model.name);
-    }
-  }
-  return names;
-}
-
-std::optional<std::uint32_t> FindModel(const ir::Program& program, const std::string& name) {
-  for (std::uint32_t i = 0; i < program.models.size(); ++i) {
-    if (program.models[i].name == name) return i;
-  }
-  return std::nullopt;
-}
-
-std::optional<UsageError> ChooseTarget(const ir::Program& program, const RunOptions& options, RunTarget& target) {
-  const std::vector<std::string> applications = MainFileNames(program, true);
-  const std::vector<std::string> models = MainFileNames(program, false);
-  std::string app_name = options.app;
-  std::string model_name = options.model;
-  if (app_name.empty() && model_name.empty()) {
-    if (applications.size() == 1) {
-      app_name = applications.front();
-    } else if (applications.empty() && models.size() == 1) {
-      model_name = models.front();
-    } else if (applications.empty() && models.empty()) {
-      return UsageError{Quoted(options.file) + " has no model or application to run"};
-    } else {
-      std::string choices;
-      if (!applications.empty()) choices += "applications " + JoinQuoted(applications);
-      if (!models.empty()) choices += std::string(choices.empty() ? "" : "; ") + "models " + JoinQuoted(models);
-      return UsageError{Quoted(options.file) + " holds several things to run; choose one with --app NAME or --model NAME (" +
-                        choices + ")"};
-    }
-  }
-  if (!app_name.empty()) {
-    for (const ir::Application& app : program.applications) {
-      if (app.name != app_name) continue;
-      target.application = &app;
-      for (const ir::Component& component : app.components) {
-        target.components.push_back(
-            {component.name, component.model, component.solver_type, component.solver_type_span, component.overrides});
-      }
-      return std::nullopt;
-    }
-    std::vector<std::string> all;
-    for (const ir::Application& app : program.applications) all.push_back(app.name);
-    return UsageError{"no application " + Quoted(app_name) + " in " + Quoted(options.file) +
-                      sema::SuggestionSuffix(app_name, all) +
-                      (all.empty() ? "" : " (applications: " + JoinQuoted(all) + ")")};
-  }
-  const std::optional<std::uint32_t> model = FindModel(program, model_name);
-  if (!model) {
-    std::vector<std::string> all;
-    for (const ir::ResolvedModel& m : program.models) all.push_back(m.name);
-    return UsageError{"no model " + Quoted(model_name) + " in " + Quoted(options.file) +
-                      sema::SuggestionSuffix(model_name, all) + (all.empty() ? "" : " (models: " + JoinQuoted(all) + ")")};
-  }
-  target.components.push_back({"", *model, ir::SolverType::Auto, {}, {}});
-  return std::nullopt;
-}
-
-std::optional<UsageError> ApplySolverType(const RunOptions& options, RunTarget& target) {
-  if (options.solver_type.empty()) return std::nullopt;
-  static const std::map<std::string, ir::SolverType> kTypes = {
-      {"Auto", ir::SolverType::Auto}, {"ODE", ir::SolverType::Ode}, {"DAE", ir::SolverType::Dae}};
-  auto type = kTypes.find(options.solver_type);
-  if (type == kTypes.end()) {
-    return UsageError{"--solver-type must be Auto, ODE or DAE, not " + Quoted(options.solver_type)};
-  }
-  for (PlannedComponent& component : target.components) {
-    component.solver_type = type->second;
-    component.solver_type_span = {};
-  }
-  return std::nullopt;
-}
-
-// ---- Algorithms and their properties ----------------------------------------
-
-struct AlgorithmChoice {
-  const AlgorithmInfo* info = nullptr;
-  runtime::Properties properties;
-  bool used = false;
-};
-
-struct Algorithms {
-  AlgorithmChoice ode, dae;
-  AlgorithmChoice& For(bool dae_model) { return dae_model ? dae : ode; }
-};
-
-std::vector<std::string> AlgorithmNames() {
-  std::vector<std::string> names;
-  names = runtime::AlgorithmCatalogue::Instance().Names();
-  return names;
-}
-
-std::optional<UsageError> FindAlgorithm(const std::string& name, const AlgorithmInfo*& info) {
-  info = runtime::AlgorithmCatalogue::Instance().Find(name);
-  if (info != nullptr) return std::nullopt;
-  const std::vector<std::string> names = AlgorithmNames();
-  return UsageError{"unknown integration algorithm " + Quoted(name) + sema::SuggestionSuffix(name, names) +
-                    " (algorithms: " + JoinQuoted(names) + ")"};
-}
-
-// The application's integrators (RungeKutta4 and IDA when unnamed), or
-// --solver for its kind; then the properties of the application's integrator
-// block of that kind that the chosen algorithm has.
-std::optional<UsageError> ChooseAlgorithms(const RunOptions& options, const ir::Application& app, Algorithms& algorithms) {
-  const AlgorithmInfo* solver = nullptr;
-  if (!options.solver.empty()) {
-    if (std::optional<UsageError> error = FindAlgorithm(options.solver, solver)) return error;
-  }
-  const auto choose = [&](AlgorithmChoice& choice, const std::optional<ir::IntegratorChoice>& integrator,
-                          AlgorithmKind kind, std::string_view unnamed) -> std::optional<UsageError> {
-    const std::string name = integrator ? integrator->algorithm : std::string(unnamed);
-    choice.info = solver != nullptr && solver->kind == kind ? solver : runtime::AlgorithmCatalogue::Instance().Find(name);
-    if (choice.info == nullptr) return UsageError{"this build has no integration algorithm " + Quoted(name)};
-    if (!integrator) return std::nullopt;
-    for (const ir::PropertySetting& setting : integrator->properties) {
-      const std::optional<runtime::PropertyId> id = runtime::FindProperty(setting.name);
-      if (id && !choice.info->Accepts(*id)) continue;
-      if (std::optional<std::string> error = runtime::ApplyProperty(*choice.info, setting.name, setting.value, choice.properties)) {
-        return UsageError{*error};
-      }
-    }
-    return std::nullopt;
-  };
-  if (std::optional<UsageError> error = choose(algorithms.ode, app.ode_integrator, AlgorithmKind::Ode, runtime::kDefaultOdeAlgorithm)) return error;
-  return choose(algorithms.dae, app.dae_integrator, AlgorithmKind::Dae, runtime::kDefaultDaeAlgorithm);
-}
-
-// ---- Compiling -----------------------------------------------------------
-
-struct CompiledComponent {
-  std::shared_ptr<const runtime::CompiledModel> model;
-  const ir::ResolvedModel* resolved = nullptr;
-  bool ode_form_possible = false;  // an ODE, or an ODE with a loop that SolverType ODE solves inline
-};
-
-// The number of unknowns of the analysed model, as the compiled one will have.
-std::size_t UnknownCount(const analysis::AnalysedModel& analysed) {
-  return analysed.form == analysis::EvaluationForm::Dae ? analysed.unknowns.size() : analysed.model.states.size();
-}
-
-// Compiles each (model, SolverType) pair once, with Jacobians only when the
-// algorithm of its form uses them; false after reporting errors, or with
-// `too_large` when the algorithm's dense matrices would not fit in memory,
-// which is known before compiling for an algorithm without a sparse solver.
-bool CompileComponents(const ir::Program& program, const RunTarget& target, Algorithms& algorithms,
-                       DiagnosticEngine& diagnostics, std::vector<CompiledComponent>& compiled,
-                       std::optional<UsageError>& too_large) {
-  std::map<std::pair<std::uint32_t, ir::SolverType>, CompiledComponent> cache;
-  const std::uint64_t available = runtime::AvailableMemoryBytes();
-  bool ok = true;
-  for (const PlannedComponent& component : target.components) {
-    const ir::ResolvedModel& resolved = program.models.at(component.model);
-    auto key = std::make_pair(component.model, component.solver_type);
-    auto found = cache.find(key);
-    if (found == cache.end()) {
-      std::optional<analysis::AnalysedModel> analysed = AnalyseComponent(
-          resolved, component.solver_type, component.solver_type_span, PassOn::Everything, diagnostics);
-      if (!analysed) {
-        ok = false;
-        compiled.push_back({nullptr, &resolved});
-        continue;
-      }
-      const AlgorithmInfo& algorithm = *algorithms.For(analysed->form == analysis::EvaluationForm::Dae).info;
-      if (!algorithm.sparse_linear_solver) {
-        const std::string who = component.name.empty() ? "model " + Quoted(resolved.name) : "component " + Quoted(component.name);
-        if (std::optional<std::string> error =
-                runtime::CheckDenseMatrixMemory(algorithm, who, UnknownCount(*analysed), false, available)) {
-          too_large = UsageError{*error};
-          return false;
-        }
-      }
-      jit::CompileOptions compile_options;
-      compile_options.jacobians = algorithm.uses_jacobian;
-      llvm::Expected<runtime::CompiledModel> code = jit::CompileModel(*analysed, compile_options);
-      if (!code) {
-        diagnostics.Emit(resolved.span, DiagnosticId::CannotCompileModel, resolved.name, llvm::toString(code.takeError()));
-        ok = false;
-        compiled.push_back({nullptr, &resolved});
-        continue;
-      }
-      CompiledComponent entry{std::make_shared<const runtime::CompiledModel>(std::move(*code)), &resolved,
-                              analysed->model_class != analysis::ModelClass::Dae};
-      found = cache.emplace(key, std::move(entry)).first;
-    }
-    compiled.push_back(found->second);
-  }
-  return ok;
-}
-
-// --set, --rtol and --atol: every used algorithm that has the property gets it.
-std::optional<UsageError> ApplyPropertyOptions(const RunOptions& options, Algorithms& algorithms) {
-  std::vector<std::pair<std::string, double>> settings;
-  for (const std::string& text : options.settings) {
-    std::string name;
-    double value = 0;
-    if (std::optional<UsageError> error = SplitAssignment("--set", text, name, value)) return error;
-    settings.emplace_back(name, value);
-  }
-  if (options.rtol) settings.emplace_back("RelativeTolerance", *options.rtol);
-  if (options.atol) settings.emplace_back("AbsoluteTolerance", *options.atol);
-  for (const auto& [name, value] : settings) {
-    const std::optional<runtime::PropertyId> id = runtime::FindProperty(name);
-    if (!id) {
-      std::vector<std::string> known;
-      for (int i = 0; i <= static_cast<int>(runtime::PropertyId::StabilityLimitDetection); ++i) {
-        known.emplace_back(runtime::PropertyName(static_cast<runtime::PropertyId>(i)));
-      }
-      return UsageError{"unknown integrator property " + Quoted(name) + sema::SuggestionSuffix(name, known) +
-                        " (properties: " + JoinQuoted(known) + ")"};
-    }
-    bool applied = false;
-    std::string missing;
-    for (AlgorithmChoice* choice : {&algorithms.ode, &algorithms.dae}) {
-      if (!choice->used) continue;
-      if (!choice->info->Accepts(*id)) {
-        missing = runtime::MissingPropertyMessage(*choice->info, name);
-        continue;
-      }
-      if (std::optional<std::string> error = runtime::ApplyProperty(*choice->info, name, value, choice->properties)) {
-        return UsageError{*error};
-      }
-      applied = true;
-    }
-    if (!applied) return UsageError{missing};
-  }
-  return std::nullopt;
-}
-
-// ---- Values set before the run -------------------------------------------------
-
-// Where NAME lives in a compiled model: a parameter, a state or algebraic's
-// start value, or an input's default. An array's name without an index
-// stands for every element, as in a component's override.
-std::vector<runtime::ValueOverride> FindSettable(const runtime::CompiledModel& model, const std::string& name) {
-  using Slot = runtime::ValueOverride::Slot;
-  const std::string element_prefix = name + "[";
-  std::vector<runtime::ValueOverride> slots;
-  for (const auto& [names, slot] : {std::pair{&model.parameter_names, Slot::Parameter},
-                                    std::pair{&model.unknown_names, Slot::Unknown},
-                                    std::pair{&model.input_names, Slot::Input}}) {
-    for (std::size_t index = 0; index < names->size(); ++index) {
-      const std::string& candidate = (*names)[index];
-      if (candidate == name) return {runtime::ValueOverride{slot, index, 0}};
-      if (candidate.compare(0, element_prefix.size(), element_prefix) == 0) slots.push_back({slot, index, 0});
-    }
-  }
-  return slots;
-}
-
-std::vector<std::string> SettableNames(const runtime::CompiledModel& model, const std::string& prefix) {
-  std::vector<std::string> names;
-  for (const std::vector<std::string>* list : {&model.parameter_names, &model.unknown_names, &model.input_names}) {
-    for (const std::string& name : *list) names.push_back(prefix + name);
-  }
-  return names;
-}
-
-std::optional<UsageError> ApplyParamOptions(const RunOptions& options, const RunTarget& target,
-                                            std::vector<runtime::ComponentSetup>& setups) {
-  std::vector<std::string> all_names;
-  for (const runtime::ComponentSetup& setup : setups) {
-    for (std::string& name : SettableNames(*setup.model, setup.name.empty() ? "" : setup.name + ".")) {
-      all_names.push_back(std::move(name));
-    }
-  }
-  for (const std::string& text : options.params) {
-    std::string name;
-    double value = 0;
-    if (std::optional<UsageError> error = SplitAssignment("--param", text, name, value)) return error;
-    runtime::ComponentSetup* owner = nullptr;
-    std::string member = name;
-    if (target.application != nullptr) {
-      const std::size_t dot = name.find('.');
-      const std::string component = dot == std::string::npos ? "" : name.substr(0, dot);
-      for (runtime::ComponentSetup& setup : setups) {
-        if (setup.name == component) owner = &setup;
-      }
-      member = dot == std::string::npos ? name : name.substr(dot + 1);
-    } else {
-      owner = &setups.front();
-    }
-    std::vector<runtime::ValueOverride> slots;
-    if (owner != nullptr) slots = FindSettable(*owner->model, member);
-    if (slots.empty()) {
-      const std::string hint = target.application != nullptr && name.find('.') == std::string::npos
-                                   ? "; inside an application write COMPONENT.NAME"
-                                   : sema::SuggestionSuffix(name, all_names);
-      return UsageError{"--param: no parameter, start value or input named " + Quoted(name) + hint};
-    }
-    for (runtime::ValueOverride& slot : slots) {
-      slot.value = value;
-      owner->overrides.push_back(slot);
-    }
-  }
-  return std::nullopt;
-}
-
-// ---- Building the SimulatorManager's setup ----------------------------------
-
-runtime::ManagerSettings Timing(const RunOptions& options, const ir::Application& app) {
-  runtime::ManagerSettings settings;
-  settings.timing.time_step = options.step.value_or(app.time_step);
-  settings.timing.fs = options.fs.value_or(app.fs);
-  settings.timing.stop_time = options.stop.value_or(app.stop_time);
-  settings.timing.output_step = options.output_step.value_or(0);
-  settings.adaptive_time_step = options.adaptive || app.adaptive_time_step;
-  settings.realtime = options.realtime;
-  settings.interrupt_flag = &g_interrupted;
-  settings.interrupt_fd = g_interrupt_pipe[0];
-  return settings;
-}
-
-std::optional<std::string> SignalSlot(const CompiledComponent& component, const ir::SignalEnd& end,
-                                      runtime::ResultColumn::Source& source, std::uint32_t& index) {
-  const ir::ResolvedModel& model = *component.resolved;
-  const runtime::CompiledModel& code = *component.model;
-  std::string name;
-  const std::vector<std::string>* names = &code.unknown_names;
-  source = runtime::ResultColumn::Source::Unknown;
-  switch (end.kind) {
-    case ir::VarKind::State: name = model.states.at(end.index).name; break;
-    case ir::VarKind::Algebraic: name = model.algebraics.at(end.index).name; break;
-    case ir::VarKind::Output:
-      name = model.defined.at(end.index).name;
-      names = &code.output_names;
-      source = runtime::ResultColumn::Source::Output;
-      break;
-    case ir::VarKind::Input:
-      name = model.inputs.at(end.index).name;
-      names = &code.input_names;
-      break;
-    default: return "a connection end is not an output, state, algebraic or input";
-  }
-  auto found = std::find(names->begin(), names->end(), name);
-  if (found == names->end()) return "the compiled model '" + code.name + "' has no '" + name + "'";
-  index = static_cast<std::uint32_t>(found - names->begin());
-  return std::nullopt;
-}
-
-std::optional<std::string> Routes(const ir::Application& app, const std::vector<CompiledComponent>& compiled,
-                                  std::vector<runtime::Route>& routes) {
-  for (const ir::Connection& connection : app.connections) {
-    runtime::Route route;
-    route.from_component = connection.from.component;
-    route.to_component = connection.to.component;
-    runtime::ResultColumn::Source ignored{};
-    if (std::optional<std::string> error =
-            SignalSlot(compiled.at(connection.from.component), connection.from, route.source, route.from_index)) {
-      return error;
-    }
-    if (std::optional<std::string> error = SignalSlot(compiled.at(connection.to.component), connection.to, ignored, route.input)) {
-      return error;
-    }
-    routes.push_back(route);
-  }
-  return std::nullopt;
-}
-
-std::optional<UsageError> ComponentSetups(const RunTarget& target, const std::vector<CompiledComponent>& compiled,
-                                          Algorithms& algorithms, std::vector<runtime::ComponentSetup>& setups) {
-  for (std::size_t i = 0; i < compiled.size(); ++i) {
-    const runtime::CompiledModel& model = *compiled[i].model;
-    AlgorithmChoice& choice = algorithms.For(model.dae);
-    choice.used = true;
-    runtime::ComponentSetup setup;
-    setup.name = target.components[i].name;
-    setup.model = compiled[i].model;
-    setup.algorithm = choice.info;
-    for (const ir::Override& value : target.components[i].overrides) {
-      std::vector<runtime::ValueOverride> slots = FindSettable(model, value.target);
-      if (slots.size() != 1) {
-        return UsageError{"component " + Quoted(setup.name) + " sets " + Quoted(value.target) + ", which its model cannot take"};
-      }
-      slots.front().value = value.value;
-      setup.overrides.push_back(slots.front());
-    }
-    setups.push_back(std::move(setup));
-  }
-  return std::nullopt;
-}
-
-// --solver names an algorithm of a kind no component is solved as. The
-// remedy offered is one the run then accepts: SolverType DAE turns every
-// model into residual form, SolverType ODE only models without algebraics
-// or residual equations (an ODE whose loop made it a DAE under Auto).
-std::optional<UsageError> CheckSolverIsUsed(const RunOptions& options, const Algorithms& algorithms,
-                                            const std::vector<CompiledComponent>& compiled) {
-  if (options.solver.empty()) return std::nullopt;
-  const AlgorithmInfo* solver = runtime::AlgorithmCatalogue::Instance().Find(options.solver);
-  const bool dae = solver->kind == AlgorithmKind::Dae;
-  if ((dae ? algorithms.dae : algorithms.ode).used) return std::nullopt;
-  const std::string problem = Quoted(solver->name) + " is " + (dae ? "a DAE" : "an ODE") +
-                              " algorithm, but no component of this run is solved as " + (dae ? "a DAE" : "an ODE");
-  const std::string verb = options.solver_type.empty() ? "add" : "use";
-  if (dae) return UsageError{problem + "; " + verb + " --solver-type DAE"};
-  for (const CompiledComponent& component : compiled) {
-    if (component.ode_form_possible) continue;
-    return UsageError{problem + ": model " + Quoted(component.resolved->name) +
-                      " has algebraics or residual equations, which only a DAE algorithm solves; use --solver IDA"};
-  }
-  return UsageError{problem + "; " + verb + " --solver-type ODE"};
-}
-
-// Notes on what the run will do that the user may not expect.
-void PrintStartNotes(const RunOptions& options, const ir::Application& app, const runtime::SimulatorManager& manager) {
-  std::string turn_off = options.adaptive ? "leave out --adaptive" : "";
-  if (app.adaptive_time_step) {
-    turn_off += (turn_off.empty() ? "" : " and ") + std::string("set AdaptiveTimeStep = false in application ") +
-                Quoted(app.name);
-  }
-  for (const std::string& note : manager.StartNotes(turn_off)) PrintNote(note);
-}
-
 // The layout columns `--plot-vars` names; all when empty.
-std::optional<UsageError> PlotColumns(const std::string& list, const runtime::ResultLayout& layout,
-                                      std::vector<std::size_t>& columns) {
+std::optional<std::vector<std::size_t>> PlotColumns(const std::string& list, const runtime::ResultLayout& layout) {
+  std::vector<std::size_t> columns;
   std::size_t start = 0;
   while (start < list.size()) {
     std::size_t comma = list.find(',', start);
@@ -599,11 +92,12 @@ std::optional<UsageError> PlotColumns(const std::string& list, const runtime::Re
     if (name.empty()) continue;
     auto found = std::find(layout.names.begin(), layout.names.end(), name);
     if (found == layout.names.end()) {
-      return UsageError{"--plot-vars: no result column " + Quoted(name) + sema::SuggestionSuffix(name, layout.names)};
+      Report(DiagnosticId::PlotVarsUnknown, name, sema::SuggestionSuffix(name, layout.names));
+      return std::nullopt;
     }
     columns.push_back(static_cast<std::size_t>(found - layout.names.begin()));
   }
-  return std::nullopt;
+  return columns;
 }
 
 // ---- Running -----------------------------------------------------------------
@@ -644,24 +138,22 @@ int ReportOutcome(const runtime::RunOutcome& outcome, const runtime::SimulatorMa
   const runtime::RunStatistics& statistics = manager.statistics();
   if (options.stats) std::cerr << runtime::FormatStatistics(statistics);
   if (statistics.realtime && statistics.not_realtime_cycles > 0) {
-    PrintWarning(fmt::format("NotRealTime: {} of {} cycles overran their period of {:g} s", statistics.not_realtime_cycles,
-                             statistics.cycles, manager.grid().cycle_period()));
+    Report(DiagnosticId::NotRealTime, statistics.not_realtime_cycles, statistics.cycles, manager.grid().cycle_period());
   }
   switch (outcome.end) {
     case runtime::RunEnd::Completed: return kExitSuccess;
     case runtime::RunEnd::SolverFailed:
-      PrintError(runtime::FailureMessage(outcome.failure));
-      if (!outcome.failure.remedy.empty()) PrintNote(outcome.failure.remedy);
+      Report(DiagnosticId::SolverFailed, runtime::FailureMessage(outcome.failure));
+      if (!outcome.failure.remedy.empty()) Report(DiagnosticId::SolverFailureRemedy, outcome.failure.remedy);
       return kExitSolverFailed;
     case runtime::RunEnd::Interrupted:
     {
       const int signal = outcome.signal > 0 ? outcome.signal : SIGINT;
-      PrintError(fmt::format("interrupted by SIG{} at t = {:.10g}; the rows computed so far are kept",
-                             sigabbrev_np(signal), outcome.time_reached));
+      Report(DiagnosticId::RunInterrupted, sigabbrev_np(signal), outcome.time_reached);
       return kExitSignalBase + signal;
     }
     case runtime::RunEnd::OutputFailed:
-      PrintError(outcome.output_error);
+      Report(DiagnosticId::OutputRefused, outcome.output_error);
       return kExitUsage;
   }
   return kExitUsage;
@@ -669,15 +161,12 @@ int ReportOutcome(const runtime::RunOutcome& outcome, const runtime::SimulatorMa
 
 // The signal handlers are installed before it is called (RunCommand).
 int Simulate(const RunOptions& options, runtime::SimulatorManager& manager) {
-  std::vector<std::size_t> plot_columns;
-  if (std::optional<UsageError> error = PlotColumns(options.plot_vars, manager.layout(), plot_columns)) {
-    PrintError(error->message);
-    return kExitUsage;
-  }
+  const std::optional<std::vector<std::size_t>> plot_columns = PlotColumns(options.plot_vars, manager.layout());
+  if (!plot_columns) return kExitUsage;
   runtime::OutputSink sink;
   if (!options.output.empty()) {
     if (std::optional<std::string> error = sink.Open(options.output)) {
-      PrintError(*error);
+      Report(DiagnosticId::OutputRefused, *error);
       return kExitUsage;
     }
   }
@@ -686,12 +175,12 @@ int Simulate(const RunOptions& options, runtime::SimulatorManager& manager) {
   std::optional<runtime::ProgressBar> progress;
   if (runtime::ProgressBar::Wanted()) manager.AddObserver(progress.emplace());
   std::optional<runtime::PlotWriter> plot;
-  if (!options.plot.empty()) manager.AddObserver(plot.emplace(options.plot, plot_columns));
+  if (!options.plot.empty()) manager.AddObserver(plot.emplace(options.plot, *plot_columns));
 
   const runtime::RunOutcome outcome = manager.Run();
   const int code = ReportOutcome(outcome, manager, options);
   if (plot && !plot->error().empty()) {
-    PrintError(plot->error());
+    Report(DiagnosticId::OutputRefused, plot->error());
     return code == kExitSuccess ? kExitUsage : code;
   }
   return code;
@@ -732,7 +221,8 @@ struct FileIdentity {
 
 // -o and --plot must not name a file the run reads (the model file, one of its
 // imports) or each other; checked after loading, before anything is written.
-std::optional<UsageError> CheckOutputsAreNotInputs(const RunOptions& options, const SourceManager& sources) {
+bool CheckOutputsAreNotInputs(const RunOptions& options, DiagnosticEngine& diagnostics) {
+  const SourceManager& sources = diagnostics.sources();
   std::vector<std::pair<std::string, std::string>> outputs;  // (option, path)
   if (!options.output.empty()) outputs.emplace_back("-o", options.output);
   if (!options.plot.empty()) outputs.emplace_back("--plot", options.plot);
@@ -741,124 +231,157 @@ std::optional<UsageError> CheckOutputsAreNotInputs(const RunOptions& options, co
     for (std::size_t i = 0; i < sources.file_count(); ++i) {
       const std::string& input = sources.file(static_cast<FileId>(i)).path;
       if (FileIdentity(input) == output) {
-        return UsageError{option + " " + Quoted(path) + " names " + (i == 0 ? "the model file " : "the imported file ") +
-                          Quoted(input) + ", which the run reads; choose another file"};
+        diagnostics.Emit(SourceSpan{}, DiagnosticId::OutputIsInput, option, path,
+                         i == 0 ? "the model file" : "the imported file", input);
+        return false;
       }
     }
   }
   if (outputs.size() == 2 && FileIdentity(options.output) == FileIdentity(options.plot)) {
-    return UsageError{"-o " + Quoted(options.output) + " and --plot " + Quoted(options.plot) + " name the same file"};
+    diagnostics.Emit(SourceSpan{}, DiagnosticId::OutputsSameFile, options.output, options.plot);
+    return false;
   }
-  return std::nullopt;
+  return true;
 }
 
-// Checks what can be checked before compiling anything: the file, the output path, the option values.
-std::optional<UsageError> CheckOptionsEarly(const RunOptions& options) {
+// Checks what can be checked before compiling anything: the file, the output
+// paths, the option values; false after reporting the first problem.
+bool CheckOptionsEarly(const RunOptions& options) {
   std::error_code error;
-  if (!std::filesystem::exists(options.file, error)) return UsageError{"cannot read " + Quoted(options.file) + ": no such file"};
-  if (std::filesystem::is_directory(options.file, error)) return UsageError{"cannot read " + Quoted(options.file) + ": it is a directory"};
-  if (access(options.file.c_str(), R_OK) != 0) return UsageError{"cannot read " + Quoted(options.file) + ": " + std::strerror(errno)};
+  if (!std::filesystem::exists(options.file, error)) {
+    Report(DiagnosticId::CannotReadFile, options.file, "no such file");
+    return false;
+  }
+  if (std::filesystem::is_directory(options.file, error)) {
+    Report(DiagnosticId::CannotReadFile, options.file, "it is a directory");
+    return false;
+  }
+  if (access(options.file.c_str(), R_OK) != 0) {
+    Report(DiagnosticId::CannotReadFile, options.file, std::strerror(errno));
+    return false;
+  }
   if (!options.output.empty()) {
-    if (std::optional<std::string> unwritable = runtime::OutputSink::CheckWritable(options.output)) return UsageError{*unwritable};
+    if (std::optional<std::string> unwritable = runtime::OutputSink::CheckWritable(options.output)) {
+      Report(DiagnosticId::OutputRefused, *unwritable);
+      return false;
+    }
   }
   if (!options.plot.empty()) {
     if (HasControlCharacter(options.plot)) {
-      return UsageError{"the plot file name must not contain control characters (a newline, a tab, ...)"};
+      Report(DiagnosticId::PlotNameControlCharacters);
+      return false;
     }
     const std::string bad_name = runtime::PlotWriter::CheckFileName(options.plot);
-    if (!bad_name.empty()) return UsageError{bad_name};
+    if (!bad_name.empty()) {
+      Report(DiagnosticId::OutputRefused, bad_name);
+      return false;
+    }
     if (std::optional<std::string> unwritable = runtime::OutputSink::CheckWritable(options.plot, "the plot")) {
-      return UsageError{*unwritable};
+      Report(DiagnosticId::OutputRefused, *unwritable);
+      return false;
     }
   } else if (!options.plot_vars.empty()) {
-    return UsageError{"--plot-vars needs --plot FILE"};
+    Report(DiagnosticId::PlotVarsWithoutPlot);
+    return false;
   }
-  if (!options.solver.empty()) {
-    const AlgorithmInfo* solver = nullptr;
-    if (std::optional<UsageError> unknown = FindAlgorithm(options.solver, solver)) return unknown;
+  if (!options.solver.empty() && runtime::AlgorithmCatalogue::Instance().Find(options.solver) == nullptr) {
+    const SourceManager no_sources;
+    DiagnosticEngine unknown(no_sources);
+    link::FindAlgorithm(options.solver, unknown);
+    RenderDiagnostics(unknown);
+    return false;
   }
-  return std::nullopt;
+  // 0 is the manager's word for "every process cycle"; on the command line
+  // it would be a row every zero seconds.
+  if (options.output_step && *options.output_step <= 0) {
+    Report(DiagnosticId::OutputStepNotPositive, *options.output_step);
+    return false;
+  }
+  return true;
 }
 
-// 0 is the manager's word for "every process cycle"; on the command line
-// it would be a row every zero seconds.
-std::optional<UsageError> CheckOutputStep(const RunOptions& options) {
-  if (!options.output_step || *options.output_step > 0) return std::nullopt;
-  return UsageError{fmt::format("--output-step must be a positive number of seconds, not {}; leave it out for a row every "
-                                "process cycle (1/fs)",
-                                *options.output_step)};
+// The request the options make, for the link library.
+link::RunOverrides Request(const RunOptions& options) {
+  link::RunOverrides request;
+  request.file = options.file;
+  request.model = options.model;
+  request.app = options.app;
+  request.solver = options.solver;
+  request.solver_type = SolverTypeNamed(options.solver_type);
+  request.properties = options.settings;
+  request.params = options.params;
+  request.rtol = options.rtol;
+  request.atol = options.atol;
+  request.stop = options.stop;
+  request.step = options.step;
+  request.fs = options.fs;
+  request.output_step = options.output_step;
+  request.adaptive = options.adaptive;
+  request.realtime = options.realtime;
+  return request;
 }
 
+// Prints the diagnostics collected since the last call.
+class DiagnosticPrinter {
+ public:
+  explicit DiagnosticPrinter(const DiagnosticEngine& diagnostics) : diagnostics_(diagnostics) {}
+  void Flush() {
+    const std::vector<Diagnostic>& all = diagnostics_.diagnostics();
+    for (; printed_ < all.size(); ++printed_) {
+      RenderConsole(diagnostics_.sources(), all[printed_], std::cerr, ConsoleStyle{StderrWantsColor()});
+    }
+  }
+  // After a step failed: 2 when it was the command line's fault, else 1.
+  int FailureCode() {
+    const std::vector<Diagnostic>& all = diagnostics_.diagnostics();
+    const bool usage = std::any_of(all.begin() + static_cast<std::ptrdiff_t>(printed_), all.end(),
+                                   [](const Diagnostic& d) { return IsUsageError(d.id); });
+    Flush();
+    return usage ? kExitUsage : kExitModelErrors;
+  }
+
+ private:
+  const DiagnosticEngine& diagnostics_;
+  std::size_t printed_ = 0;
+};
+
+// Load, compile, link, run, report.
 int RunCommand(const RunOptions& options) {
-  std::optional<UsageError> early = CheckOptionsEarly(options);
-  if (!early) early = CheckOutputStep(options);
-  if (early) {
-    PrintError(early->message);
-    return kExitUsage;
-  }
+  if (!CheckOptionsEarly(options)) return kExitUsage;
   SourceManager sources;
   DiagnosticEngine diagnostics(sources);
+  DiagnosticPrinter printer(diagnostics);
   std::optional<ir::Program> program = sema::LoadProgram(options.file, sources, diagnostics, {{}, options.import_dirs});
-  auto report_diagnostics = [&] { RenderConsole(diagnostics, std::cerr, ConsoleStyle{StderrWantsColor()}); };
-  if (!program) {
-    report_diagnostics();
-    return kExitModelErrors;
-  }
-  if (std::optional<UsageError> error = CheckOutputsAreNotInputs(options, sources)) {
-    report_diagnostics();
-    PrintError(error->message);
+  if (!program) return printer.FailureCode();
+  if (!CheckOutputsAreNotInputs(options, diagnostics)) return printer.FailureCode();
+  const link::RunOverrides request = Request(options);
+  const std::optional<link::RunTarget> target = link::ChooseRunTarget(*program, request, diagnostics);
+  if (!target) return printer.FailureCode();
+  if (!options.solver_type.empty() && !request.solver_type) {
+    printer.Flush();
+    Report(DiagnosticId::BadSolverType, options.solver_type);
     return kExitUsage;
   }
-  RunTarget target;
-  std::optional<UsageError> usage = ChooseTarget(*program, options, target);
-  if (!usage) usage = ApplySolverType(options, target);
-  if (usage) {
-    report_diagnostics();
-    PrintError(usage->message);
-    return kExitUsage;
-  }
-  const ir::Application& app = target.application != nullptr ? *target.application : target.default_application;
-  Algorithms algorithms;
-  if (std::optional<UsageError> error = ChooseAlgorithms(options, app, algorithms)) {
-    report_diagnostics();
-    PrintError(error->message);
-    return kExitUsage;
-  }
-  std::vector<CompiledComponent> compiled;
-  std::optional<UsageError> too_large;
-  const bool compiled_ok = CompileComponents(*program, target, algorithms, diagnostics, compiled, too_large);
-  report_diagnostics();
-  if (too_large) {
-    PrintError(too_large->message);
-    return kExitUsage;
-  }
-  if (!compiled_ok || diagnostics.has_errors()) return kExitModelErrors;
-
-  std::vector<runtime::ComponentSetup> setups;
-  std::vector<runtime::Route> routes;
-  usage = ComponentSetups(target, compiled, algorithms, setups);
-  if (!usage) usage = CheckSolverIsUsed(options, algorithms, compiled);
-  if (!usage) usage = ApplyPropertyOptions(options, algorithms);
-  if (!usage) usage = ApplyParamOptions(options, target, setups);
-  if (usage) {
-    PrintError(usage->message);
-    return kExitUsage;
-  }
-  for (runtime::ComponentSetup& setup : setups) setup.properties = algorithms.For(setup.model->dae).properties;
-  if (std::optional<std::string> error = Routes(app, compiled, routes)) {
-    PrintError(*error);
-    return kExitModelErrors;
-  }
+  const std::optional<link::Algorithms> algorithms = link::ChooseAlgorithms(target->application, request, diagnostics);
+  if (!algorithms) return printer.FailureCode();
+  const std::optional<std::vector<link::ComponentCode>> code =
+      link::CompileComponents(*program, *target, *algorithms, diagnostics);
+  if (!code) return printer.FailureCode();
+  printer.Flush();
+  std::optional<link::RunPlan> plan = link::LinkApplication(*target, program->models, *code, request, diagnostics);
+  if (!plan) return printer.FailureCode();
   // Installed before the manager is set up, which takes the handlers'
-  // descriptor (Timing), and before the results file is made, so that no
+  // descriptor, and before the results file is made, so that no
   // signal can end cdpm and leave that file half made.
   const SignalHandlers handlers;
+  plan->settings.interrupt_flag = &g_interrupted;
+  plan->settings.interrupt_fd = g_interrupt_pipe[0];
   runtime::SimulatorManager manager;
-  if (std::optional<std::string> error = manager.Setup(Timing(options, app), std::move(setups), std::move(routes))) {
-    PrintError(*error);
+  if (std::optional<std::string> error = manager.Setup(plan->settings, std::move(plan->components), std::move(plan->routes))) {
+    Report(DiagnosticId::RunSetupRefused, *error);
     return kExitUsage;
   }
-  PrintStartNotes(options, app, manager);
+  for (const std::string& note : manager.StartNotes(plan->adaptive_off_hint)) Report(DiagnosticId::RunStartNote, note);
   return Simulate(options, manager);
 }
 

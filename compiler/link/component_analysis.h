@@ -9,7 +9,7 @@
 #include "compiler/diagnostics/diagnostics.h"
 #include "compiler/ir/resolved_model.h"
 
-namespace cdpm::driver {
+namespace cdpm::link {
 
 enum class PassOn : bool { Everything, ErrorsOnly };
 
@@ -21,4 +21,4 @@ std::optional<analysis::AnalysedModel> AnalyseComponent(const ir::ResolvedModel&
                                                         SourceSpan solver_type_span, PassOn pass_on,
                                                         DiagnosticEngine& diagnostics);
 
-}  // namespace cdpm::driver
+}  // namespace cdpm::link

@@ -1,6 +1,6 @@
-#include "compiler/driver/component_analysis.h"
+#include "compiler/link/component_analysis.h"
 
-namespace cdpm::driver {
+namespace cdpm::link {
 
 std::optional<analysis::AnalysedModel> AnalyseComponent(const ir::ResolvedModel& model, ir::SolverType solver_type,
                                                         SourceSpan solver_type_span, PassOn pass_on,
@@ -18,4 +18,4 @@ std::optional<analysis::AnalysedModel> AnalyseComponent(const ir::ResolvedModel&
   return analysed;
 }
 
-}  // namespace cdpm::driver
+}  // namespace cdpm::link

@@ -1,0 +1,64 @@
+#pragma once
+
+// Links an application to its compiled models: every name the request and
+// the application use (parameters, start values, inputs, connection ends,
+// algorithm properties) resolved once into typed indices of the compiled
+// models, every problem a diagnostic. The result is all the SimulatorManager needs.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "compiler/diagnostics/diagnostics.h"
+#include "compiler/ir/resolved_model.h"
+#include "compiler/link/compile_components.h"
+#include "compiler/link/run_request.h"
+#include "compiler/link/run_target.h"
+#include "runtime/manager/simulator_manager.h"
+
+namespace cdpm::link {
+
+// Positions in the target's components and in one compiled model's lists;
+// distinct types, so that one kind cannot be used for another.
+enum class ComponentIndex : std::uint32_t {};
+enum class ParameterIndex : std::uint32_t {};
+enum class UnknownIndex : std::uint32_t {};
+enum class InputIndex : std::uint32_t {};
+enum class OutputIndex : std::uint32_t {};
+
+// What a name set before the run refers to in a compiled model.
+struct Settable {
+  enum class Kind : std::uint8_t { Parameter, Unknown, Input } kind = Kind::Parameter;
+  std::uint32_t index = 0;  // a ParameterIndex, UnknownIndex or InputIndex by `kind`
+};
+
+// NAME in `model`: a parameter, a state's or algebraic's start value, or an
+// input's default; an array's name without an index stands for every element.
+std::vector<Settable> FindSettable(const runtime::CompiledModel& model, const std::string& name);
+
+struct RunPlan {
+  runtime::ManagerSettings settings;  // the caller adds the interrupt flag and descriptor
+  std::vector<runtime::ComponentSetup> components;
+  std::vector<runtime::Route> routes;
+  // Completes the note that AdaptiveTimeStep changes how often signals are
+  // exchanged: how to turn it off ("leave out --adaptive", ...).
+  std::string adaptive_off_hint;
+};
+
+// `code` holds one entry per component of `target`; `models` are the program's.
+std::optional<RunPlan> LinkApplication(const RunTarget& target, std::span<const ir::ResolvedModel> models,
+                                       std::span<const ComponentCode> code, const RunOverrides& request,
+                                       DiagnosticEngine& diagnostics);
+
+// "NAME=VALUE" split and the value read as the language reads a number,
+// `true` and `false` standing for 1 and 0; a usage diagnostic naming `option` otherwise.
+struct Assignment {
+  std::string name;
+  double value = 0;
+};
+std::optional<Assignment> ParseAssignment(const std::string& option, const std::string& text,
+                                          DiagnosticEngine& diagnostics);
+
+}  // namespace cdpm::link
