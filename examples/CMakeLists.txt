@@ -2,3 +2,4 @@
 # users to copy and run. Their tests live in tests/examples.
 include(GNUInstallDirs)
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_DATADIR}/cdpm/examples FILES_MATCHING PATTERN "*.cdpm")
+add_subdirectory(embedding)

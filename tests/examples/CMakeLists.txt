@@ -21,3 +21,10 @@ foreach(script IN LISTS CDPM_EXAMPLE_TESTS)
                        LABELS examples
                        ENVIRONMENT "CDPM_STDLIB=${PROJECT_SOURCE_DIR}/stdlib")
 endforeach()
+
+# The embedding example: a program using cdpm through include/cdpm/cdpm.h.
+add_test(NAME examples.embedding
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/embedding_check.py
+                 $<TARGET_FILE:embedding_example> ${PROJECT_SOURCE_DIR})
+set_tests_properties(examples.embedding PROPERTIES TIMEOUT 120 LABELS examples
+                     ENVIRONMENT "CDPM_STDLIB=${PROJECT_SOURCE_DIR}/stdlib")
