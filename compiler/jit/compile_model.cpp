@@ -85,13 +85,7 @@ llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedMode
   CompileStatistics unused;
   CompileStatistics& statistics = options.statistics ? *options.statistics : unused;
   auto start = std::chrono::steady_clock::now();
-  ModelPlan plan;
-  try {
-    plan = PlanModel(analysed, options.jacobians);
-  } catch (const std::exception& error) {
-    return llvm::createStringError(llvm::inconvertibleErrorCode(), "cannot compile model '%s': %s",
-                                   analysed.model.name.c_str(), error.what());
-  }
+  ModelPlan plan = PlanModel(analysed, options.jacobians);
   ChunkedPlan chunks = ChunkPlan(plan, options.chunk_budget, options.reroll);
   std::size_t nodes = CodeSize(plan, chunks);
   statistics.plan_seconds = SecondsSince(start);

@@ -21,13 +21,7 @@ using codegen::ModuleContents;
 using codegen::PlanModel;
 
 llvm::Expected<std::string> EmitNative(const analysis::AnalysedModel& analysed, NativeOutput output) {
-  ModelPlan plan;
-  try {
-    plan = PlanModel(analysed);
-  } catch (const std::exception& error) {
-    return llvm::createStringError(llvm::inconvertibleErrorCode(), "cannot compile model '%s': %s",
-                                   analysed.model.name.c_str(), error.what());
-  }
+  ModelPlan plan = PlanModel(analysed);
   ChunkedPlan chunks = ChunkPlan(plan, CompileOptions{}.chunk_budget);
   const jit::OptimizationLevel level = LevelForSize(CodeSize(plan, chunks));
   ModuleContents contents;
