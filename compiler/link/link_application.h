@@ -2,8 +2,8 @@
 
 // Links an application to its compiled models: every name the request and
 // the application use (parameters, start values, inputs, connection ends,
-// algorithm properties) resolved once into typed indices of the compiled
-// models, every problem a diagnostic. The result is all the SimulatorManager needs.
+// algorithm properties) resolved once into indices of the compiled models and
+// catalogue entries, every problem a diagnostic. The result is all the SimulatorManager needs.
 
 #include <cstdint>
 #include <optional>
@@ -20,18 +20,10 @@
 
 namespace cdpm::link {
 
-// Positions in the target's components and in one compiled model's lists;
-// distinct types, so that one kind cannot be used for another.
-enum class ComponentIndex : std::uint32_t {};
-enum class ParameterIndex : std::uint32_t {};
-enum class UnknownIndex : std::uint32_t {};
-enum class InputIndex : std::uint32_t {};
-enum class OutputIndex : std::uint32_t {};
-
 // What a name set before the run refers to in a compiled model.
 struct Settable {
   enum class Kind : std::uint8_t { Parameter, Unknown, Input } kind = Kind::Parameter;
-  std::uint32_t index = 0;  // a ParameterIndex, UnknownIndex or InputIndex by `kind`
+  std::uint32_t index = 0;  // into the compiled model's parameter, unknown or input names, by `kind`
 };
 
 // NAME in `model`: a parameter, a state's or algebraic's start value, or an
