@@ -10,6 +10,7 @@ sanitizer_suppressions="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/l
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0"
 export LSAN_OPTIONS="suppressions=$sanitizer_suppressions:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
 unset sanitizer_suppressions
 
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then

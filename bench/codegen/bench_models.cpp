@@ -164,8 +164,9 @@ runtime::CompiledModel CompileSource(const std::string& source, StageSeconds* se
   start = std::chrono::steady_clock::now();
   std::vector<double> p(compiled->parameter_storage), y(compiled->unknown_count), yp(compiled->unknown_count);
   std::vector<double> u(compiled->input_count), ydot(compiled->unknown_count), out(compiled->output_count);
-  if (compiled->initialize(p.data(), y.data(), yp.data(), u.data(), nullptr) != runtime::kModelOk ||
-      compiled->ode_rhs(0.0, y.data(), p.data(), u.data(), ydot.data(), out.data()) != runtime::kModelOk)
+  std::vector<double> work(compiled->work_size);
+  if (compiled->initialize(p.data(), y.data(), yp.data(), u.data(), nullptr, work.data()) != runtime::kModelOk ||
+      compiled->ode_rhs(0.0, y.data(), p.data(), u.data(), ydot.data(), out.data(), work.data()) != runtime::kModelOk)
     throw std::runtime_error("benchmark model does not evaluate");
   stage.first_call = SecondsSince(start);
   stage.cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;

@@ -27,10 +27,11 @@ std::vector<double> RandomPoint(std::size_t n) {
 void RunGenerated(benchmark::State& state, const runtime::CompiledModel& model) {
   std::vector<double> p(model.parameter_storage), start(model.unknown_count), yp(model.unknown_count);
   std::vector<double> u(model.input_count), out(model.output_count), ydot(model.unknown_count);
-  model.initialize(p.data(), start.data(), yp.data(), u.data(), nullptr);
+  std::vector<double> work(model.work_size);
+  model.initialize(p.data(), start.data(), yp.data(), u.data(), nullptr, work.data());
   std::vector<double> y = RandomPoint(model.unknown_count);
   for (auto _ : state) {
-    model.ode_rhs(0.0, y.data(), p.data(), u.data(), ydot.data(), out.data());
+    model.ode_rhs(0.0, y.data(), p.data(), u.data(), ydot.data(), out.data(), work.data());
     benchmark::DoNotOptimize(ydot.data());
     benchmark::ClobberMemory();
   }

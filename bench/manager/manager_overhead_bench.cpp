@@ -18,7 +18,7 @@ namespace {
 constexpr double kTimeStep = 0.001;
 constexpr double kStopTime = 10;
 
-int PendulumRhs(double, const double* y, const double*, const double* u, double* ydot, double* out) {
+int PendulumRhs(double, const double* y, const double*, const double* u, double* ydot, double* out, double*) {
   const double g = 9.81, l = 0.3, r = 0.15, m_rod = 0.1, m_arm = 0.2, c_rod = 0.001, c_arm = 0.01;
   const double k1 = 6 / (7 * l), k2 = 1 / (r * r * (m_rod + m_arm / 3));
   const double s = std::sin(y[0]), c = std::cos(y[0]);
@@ -34,7 +34,7 @@ int PendulumRhs(double, const double* y, const double*, const double* u, double*
   return kModelOk;
 }
 
-int PendulumInitialize(double*, double* y, double*, double*, const unsigned char*) {
+int PendulumInitialize(double*, double* y, double*, double*, const unsigned char*, double*) {
   y[0] = 0.1;
   return kModelOk;
 }
@@ -62,13 +62,13 @@ void BareRungeKutta4Loop(benchmark::State& state) {
     const double h = kTimeStep;
     for (std::size_t n = 0; n < steps; ++n) {
       const double t = static_cast<double>(n) * h;
-      PendulumRhs(t, y, nullptr, u, k[0], out);
+      PendulumRhs(t, y, nullptr, u, k[0], out, nullptr);
       for (int i = 0; i < 4; ++i) stage[i] = y[i] + 0.5 * h * k[0][i];
-      PendulumRhs(t + 0.5 * h, stage, nullptr, u, k[1], out);
+      PendulumRhs(t + 0.5 * h, stage, nullptr, u, k[1], out, nullptr);
       for (int i = 0; i < 4; ++i) stage[i] = y[i] + 0.5 * h * k[1][i];
-      PendulumRhs(t + 0.5 * h, stage, nullptr, u, k[2], out);
+      PendulumRhs(t + 0.5 * h, stage, nullptr, u, k[2], out, nullptr);
       for (int i = 0; i < 4; ++i) stage[i] = y[i] + h * k[2][i];
-      PendulumRhs(t + h, stage, nullptr, u, k[3], out);
+      PendulumRhs(t + h, stage, nullptr, u, k[3], out, nullptr);
       for (int i = 0; i < 4; ++i) y[i] += h / 6 * (k[0][i] + 2 * k[1][i] + 2 * k[2][i] + k[3][i]);
     }
     benchmark::DoNotOptimize(y);

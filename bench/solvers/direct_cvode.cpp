@@ -14,19 +14,21 @@ namespace {
 
 struct UserData {
   const runtime::CompiledModel* model;
-  std::vector<double> p, u, out;
+  std::vector<double> p, u, out, work;
 };
 
 int Rhs(realtype t, N_Vector y, N_Vector ydot, void* data) {
   UserData& user = *static_cast<UserData*>(data);
-  return user.model->ode_rhs(t, N_VGetArrayPointer(y), user.p.data(), user.u.data(), N_VGetArrayPointer(ydot),
-                             user.out.data()) == 0 ? 0 : -1;
+  const int status = user.model->ode_rhs(t, N_VGetArrayPointer(y), user.p.data(), user.u.data(),
+                                         N_VGetArrayPointer(ydot), user.out.data(), user.work.data());
+  return status == 0 ? 0 : -1;
 }
 
 int Jacobian(realtype t, N_Vector y, N_Vector, SUNMatrix jac, void* data, N_Vector, N_Vector, N_Vector) {
   UserData& user = *static_cast<UserData*>(data);
-  return user.model->ode_jacobian(t, N_VGetArrayPointer(y), user.p.data(), user.u.data(), SUNDenseMatrix_Data(jac)) ==
-                 0 ? 0 : -1;
+  const int status = user.model->ode_jacobian(t, N_VGetArrayPointer(y), user.p.data(), user.u.data(),
+                                              SUNDenseMatrix_Data(jac), user.work.data());
+  return status == 0 ? 0 : -1;
 }
 
 void IgnoreErrors(int, const char*, const char*, char*, void*) {}
@@ -37,10 +39,10 @@ DirectResult SolveWithCvodeDirectly(const runtime::CompiledModel& model, const D
   DirectResult result;
   const auto n = static_cast<sunindextype>(model.unknown_count);
   UserData user{&model, std::vector<double>(model.parameter_storage), std::vector<double>(model.input_count),
-                std::vector<double>(model.output_count)};
+                std::vector<double>(model.output_count), std::vector<double>(model.work_size)};
   std::vector<double> y0(model.unknown_count), yp0(model.unknown_count);
   std::vector<unsigned char> preset(model.parameter_count + model.unknown_count + model.input_count, 0);
-  model.initialize(user.p.data(), y0.data(), yp0.data(), user.u.data(), preset.data());
+  model.initialize(user.p.data(), y0.data(), yp0.data(), user.u.data(), preset.data(), user.work.data());
 
   SUNContext context = nullptr;
   if (SUNContext_Create(nullptr, &context) != 0) return result;

@@ -8,6 +8,7 @@ add_library(cdpm_codegen
   differentiate.cpp
   model_plan.cpp
   reroll.cpp
-  ir_emitter.cpp)
+  ir_emitter.cpp
+  work_layout.cpp)
 target_link_libraries(cdpm_codegen PUBLIC cdpm_options cdpm_ir cdpm_analysis cdpm_runtime_model
                                            cdpm_codegen_support cdpm_llvm)

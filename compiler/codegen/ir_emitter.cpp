@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "compiler/codegen/reroll.h"
+#include "compiler/codegen/work_layout.h"
 
 namespace cdpm::codegen {
 
@@ -20,14 +21,12 @@ using ir::Op;
 
 namespace {
 
-// Chunk arguments, in order.
-enum Argument : unsigned { kTime, kY, kYp, kP, kU, kF, kOut, kScratch, kJac, kCj, kPreset, kArgumentCount };
+// Chunk arguments, in order. kWork is the instance's work memory (work_layout.h).
+enum Argument : unsigned { kTime, kY, kYp, kP, kU, kF, kOut, kScratch, kJac, kCj, kPreset, kWork, kArgumentCount };
 
 constexpr int kNewtonIterations = 50;
 constexpr double kNewtonRelativeTolerance = 1e-10;
 constexpr double kNewtonAbsoluteTolerance = 1e-13;
-// Larger work buffers live in module globals rather than on the stack.
-constexpr std::size_t kStackBufferLimit = 16384;
 // Runs of at least this many preset-guarded constant starts become one loop
 // over tables instead of a branch each, which keeps huge models' CFGs small.
 constexpr std::size_t kTableRunLength = 4;
@@ -73,7 +72,8 @@ class ModuleEmitter {
         chunks_(chunks),
         contents_(contents),
         module_(std::make_unique<llvm::Module>(plan.symbol_prefix + "module", context)),
-        b_(context) {}
+        b_(context),
+        work_layout_(LayOutWork(plan)) {}
 
   std::unique_ptr<llvm::Module> Run();
 
@@ -117,7 +117,7 @@ class ModuleEmitter {
   // Entry points.
   void DefineEntryPoints();
   llvm::Function* EntryFunction(const std::string& name, const std::vector<llvm::Type*>& parameters);
-  llvm::Value* WorkBuffer(const std::string& name, std::size_t count);
+  llvm::Value* WorkBuffer(std::size_t count);
   void CallChunks(ChunkGroup group, std::vector<llvm::Value*> arguments);
   void DefineInitialize();
   void DefineEvaluate();
@@ -130,18 +130,21 @@ class ModuleEmitter {
   const ModuleContents& contents_;
   std::unique_ptr<llvm::Module> module_;
   llvm::IRBuilder<> b_;
+  const WorkLayout work_layout_;
 
   // State of the function being emitted.
   llvm::Function* function_ = nullptr;
   bool hoisting_ = true;
   std::unordered_map<ExprId, llvm::Value*> cache_;
   std::unordered_map<int, llvm::BasicBlock*> return_blocks_;
+  llvm::Value* entry_work_ = nullptr;  // an entry point's work argument
+  std::size_t large_used_ = 0;         // doubles of the large region its buffers take
 };
 
 llvm::FunctionType* ModuleEmitter::ChunkType() {
   llvm::Type* d = Double();
   llvm::PointerType* p = DoublePointer();
-  return llvm::FunctionType::get(b_.getInt32Ty(), {d, p, p, p, p, p, p, p, p, d, b_.getInt8PtrTy()}, false);
+  return llvm::FunctionType::get(b_.getInt32Ty(), {d, p, p, p, p, p, p, p, p, d, b_.getInt8PtrTy(), p}, false);
 }
 
 llvm::Function* ModuleEmitter::ChunkFunction(ChunkRef ref) {
@@ -162,6 +165,7 @@ llvm::Function* ModuleEmitter::ChunkFunction(ChunkRef ref) {
     function->addFnAttr(llvm::Attribute::NoInline);
   }
   for (unsigned i = kY; i <= kJac; ++i) function->addParamAttr(i, llvm::Attribute::NoAlias);
+  function->addParamAttr(kWork, llvm::Attribute::NoAlias);
   if (contents_.for_fast_selection) function->addFnAttr("no-builtins");
   return function;
 }
@@ -369,13 +373,12 @@ void ModuleEmitter::EmitLoop(const LoopSolve& loop) {
   }
   llvm::Value* vector = EntryAlloca(d, values);
   llvm::Value* matrix = EntryAlloca(d, n * n);
-  llvm::GlobalVariable* guess = nullptr;
-  auto guess_at = [&](std::size_t i) { return b_.CreateConstInBoundsGEP2_64(guess->getValueType(), guess, 0, i); };
-  if (loop.mode == Mode::Newton) {
-    auto* type = llvm::ArrayType::get(d, n);
-    guess = new llvm::GlobalVariable(*module_, type, false, llvm::GlobalValue::InternalLinkage,
-                                     llvm::ConstantAggregateZero::get(type),
-                                     plan_.symbol_prefix + "loop_guess_" + std::to_string(loop.id));
+  // Newton starts from the loop's last solution, kept in the instance's work memory.
+  const bool has_guess = loop.mode == Mode::Newton;
+  auto guess_at = [&](std::size_t i) {
+    return b_.CreateConstInBoundsGEP1_64(d, function_->getArg(kWork), work_layout_.guess_offset.at(loop.id) + i);
+  };
+  if (has_guess) {
     for (std::size_t i = 0; i < n; ++i) b_.CreateStore(b_.CreateLoad(d, guess_at(i)), Pointer(loop.members[i]));
   } else if (loop.zero_members_first) {
     for (const Slot& member : loop.members) b_.CreateStore(zero, Pointer(member));
@@ -442,7 +445,7 @@ void ModuleEmitter::EmitLoop(const LoopSolve& loop) {
     iteration->addIncoming(next_iteration, again);
   }
   b_.SetInsertPoint(done);
-  if (guess)
+  if (has_guess)
     for (std::size_t i = 0; i < n; ++i) b_.CreateStore(b_.CreateLoad(d, Pointer(loop.members[i])), guess_at(i));
   cache_.clear();
 }
@@ -601,18 +604,22 @@ llvm::Function* ModuleEmitter::EntryFunction(const std::string& name, const std:
   for (unsigned i = 0; i < parameters.size(); ++i)
     if (parameters[i]->isPointerTy()) function_->addParamAttr(i, llvm::Attribute::NoAlias);
   return_blocks_.clear();
+  entry_work_ = function_->getArg(static_cast<unsigned>(parameters.size() - 1));
+  large_used_ = 0;
   b_.SetInsertPoint(llvm::BasicBlock::Create(context_, "entry", function_));
   return function_;
 }
 
-llvm::Value* ModuleEmitter::WorkBuffer(const std::string& name, std::size_t count) {
+// A buffer for one call of the entry point being emitted: on the stack, or
+// when too large for it, in the work memory's large region.
+llvm::Value* ModuleEmitter::WorkBuffer(std::size_t count) {
   if (count == 0) return llvm::ConstantPointerNull::get(DoublePointer());
-  if (count <= kStackBufferLimit) return EntryAlloca(Double(), count);
-  // Too large for the stack: a module buffer, so these functions are not reentrant.
-  auto* type = llvm::ArrayType::get(Double(), count);
-  auto* global = new llvm::GlobalVariable(*module_, type, false, llvm::GlobalValue::InternalLinkage,
-                                          llvm::ConstantAggregateZero::get(type), plan_.symbol_prefix + name);
-  return b_.CreateConstInBoundsGEP2_64(type, global, 0, 0);
+  if (FitsOnStack(count)) return EntryAlloca(Double(), count);
+  const std::size_t offset = work_layout_.guess_count + large_used_;
+  large_used_ += count;
+  CDPM_CHECK(work_layout_.guess_count + large_used_ <= work_layout_.size,
+             "the work layout has room for every large buffer of an entry point");
+  return b_.CreateConstInBoundsGEP1_64(Double(), entry_work_, offset);
 }
 
 void ModuleEmitter::CallChunks(ChunkGroup group, std::vector<llvm::Value*> arguments) {
@@ -630,7 +637,7 @@ void ModuleEmitter::CallChunks(ChunkGroup group, std::vector<llvm::Value*> argum
 
 void ModuleEmitter::DefineInitialize() {
   llvm::PointerType* p = DoublePointer();
-  llvm::Function* function = EntryFunction(EntryPoints(plan_).initialize, {p, p, p, p, b_.getInt8PtrTy()});
+  llvm::Function* function = EntryFunction(EntryPoints(plan_).initialize, {p, p, p, p, b_.getInt8PtrTy(), p});
   const runtime::CompiledModel& shell = plan_.shell;
   std::size_t flags = shell.parameter_count + shell.unknown_count + shell.input_count;
   auto* flags_type = llvm::ArrayType::get(b_.getInt8Ty(), std::max<std::size_t>(flags, 1));
@@ -640,11 +647,15 @@ void ModuleEmitter::DefineInitialize() {
   llvm::Value* preset = b_.CreateSelect(b_.CreateIsNull(preset_argument),
                                         b_.CreateConstInBoundsGEP2_64(flags_type, no_presets, 0, 0), preset_argument);
   llvm::Value* yp_argument = function->getArg(2);
-  llvm::Value* yp = b_.CreateSelect(b_.CreateIsNull(yp_argument), WorkBuffer("unused_yp", shell.unknown_count), yp_argument);
+  llvm::Value* yp = b_.CreateSelect(b_.CreateIsNull(yp_argument), WorkBuffer(shell.unknown_count), yp_argument);
   llvm::Value* null = llvm::ConstantPointerNull::get(p);
+  llvm::Value* work = function->getArg(5);
+  // A new start: every Newton loop starts from zero, as in fresh work memory.
+  if (work_layout_.guess_count > 0)
+    b_.CreateMemSet(work, b_.getInt8(0), b_.getInt64(work_layout_.guess_count * sizeof(double)), llvm::MaybeAlign(8));
   CallChunks(ChunkGroup::Initialize, {llvm::ConstantFP::get(Double(), 0.0), function->getArg(1), yp, function->getArg(0),
                                       function->getArg(3), null, null, null, null, llvm::ConstantFP::get(Double(), 0.0),
-                                      preset});
+                                      preset, work});
   b_.CreateRet(b_.getInt32(runtime::kModelOk));
 }
 
@@ -656,15 +667,15 @@ void ModuleEmitter::DefineEvaluate() {
   llvm::Value* zero = llvm::ConstantFP::get(d, 0.0);
   EntryPointNames names = EntryPoints(plan_);
   if (plan_.shell.dae) {
-    llvm::Function* f = EntryFunction(names.dae_residual, {d, p, p, p, p, p, p});
-    llvm::Value* scratch = WorkBuffer("scratch", plan_.scratch_count);
+    llvm::Function* f = EntryFunction(names.dae_residual, {d, p, p, p, p, p, p, p});
+    llvm::Value* scratch = WorkBuffer(plan_.scratch_count);
     CallChunks(ChunkGroup::Evaluate, {f->getArg(0), f->getArg(1), f->getArg(2), f->getArg(3), f->getArg(4), f->getArg(5),
-                                      f->getArg(6), scratch, null, zero, no_flags});
+                                      f->getArg(6), scratch, null, zero, no_flags, entry_work_});
   } else {
-    llvm::Function* f = EntryFunction(names.ode_rhs, {d, p, p, p, p, p});
-    llvm::Value* scratch = WorkBuffer("scratch", plan_.scratch_count);
+    llvm::Function* f = EntryFunction(names.ode_rhs, {d, p, p, p, p, p, p});
+    llvm::Value* scratch = WorkBuffer(plan_.scratch_count);
     CallChunks(ChunkGroup::Evaluate, {f->getArg(0), f->getArg(1), null, f->getArg(2), f->getArg(3), f->getArg(4),
-                                      f->getArg(5), scratch, null, zero, no_flags});
+                                      f->getArg(5), scratch, null, zero, no_flags, entry_work_});
   }
   b_.CreateRet(b_.getInt32(runtime::kModelOk));
 }
@@ -677,7 +688,7 @@ void ModuleEmitter::DefineJacobian(bool dense) {
   EntryPointNames names = EntryPoints(plan_);
   std::string name = dae ? (dense ? names.dae_jacobian : names.dae_sparse_jacobian)
                          : (dense ? names.ode_jacobian : names.ode_sparse_jacobian);
-  llvm::Function* f = dae ? EntryFunction(name, {d, p, p, p, p, d, p}) : EntryFunction(name, {d, p, p, p, p});
+  llvm::Function* f = dae ? EntryFunction(name, {d, p, p, p, p, d, p, p}) : EntryFunction(name, {d, p, p, p, p, p});
   llvm::Value* t = f->getArg(0);
   llvm::Value* y = f->getArg(1);
   llvm::Value* yp = dae ? static_cast<llvm::Value*>(f->getArg(2)) : llvm::ConstantPointerNull::get(p);
@@ -685,13 +696,14 @@ void ModuleEmitter::DefineJacobian(bool dense) {
   llvm::Value* inputs = f->getArg(dae ? 4 : 3);
   llvm::Value* cj = dae ? static_cast<llvm::Value*>(f->getArg(5)) : llvm::ConstantFP::get(d, 0.0);
   llvm::Value* jac = f->getArg(dae ? 6 : 4);
-  std::string kind = dense ? "dense_" : "sparse_";
-  llvm::Value* values = dense ? WorkBuffer(kind + "jacobian_values", shell.jacobian_pattern.nonzeros()) : jac;
-  llvm::Value* residual = WorkBuffer(kind + "jacobian_f", shell.unknown_count);
-  llvm::Value* out = WorkBuffer(kind + "jacobian_out", shell.output_count);
-  llvm::Value* scratch = WorkBuffer(kind + "jacobian_scratch", plan_.scratch_count);
+  // In the order work_layout.cpp counts them.
+  llvm::Value* values = dense ? WorkBuffer(shell.jacobian_pattern.nonzeros()) : jac;
+  llvm::Value* residual = WorkBuffer(shell.unknown_count);
+  llvm::Value* out = WorkBuffer(shell.output_count);
+  llvm::Value* scratch = WorkBuffer(plan_.scratch_count);
   llvm::Value* no_flags = llvm::ConstantPointerNull::get(b_.getInt8PtrTy());
-  std::vector<llvm::Value*> arguments{t, y, yp, parameters, inputs, residual, out, scratch, values, cj, no_flags};
+  std::vector<llvm::Value*> arguments{t,      y,   yp, parameters, inputs, residual, out,
+                                      scratch, values, cj, no_flags, entry_work_};
   CallChunks(ChunkGroup::Evaluate, arguments);
   CallChunks(ChunkGroup::Jacobian, arguments);
   if (dense) {
@@ -737,6 +749,7 @@ void ModuleEmitter::DefineMetadata() {
   count("unknown_count", shell.unknown_count);
   count("input_count", shell.input_count);
   count("output_count", shell.output_count);
+  count("work_size", work_layout_.size);
   count("has_jacobian", plan_.has_jacobian ? 1 : 0);
   count("jacobian_nonzeros", shell.jacobian_pattern.nonzeros());
   auto integers = [&](const std::string& name, const std::vector<std::int64_t>& values) {

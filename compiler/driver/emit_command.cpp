@@ -1,7 +1,7 @@
-// `cdpm emit FILE [--model NAME] (--llvm | --asm | --obj OUT.o)`: compile one
-// model ahead of time. --llvm and --asm print to standard output; --obj
-// writes an object file exporting the C ABI documented in
-// compiler/jit/emit_native.h.
+// `cdpm emit FILE [--model NAME] [--solver-type Auto|ODE|DAE] (--llvm | --asm | --obj OUT.o)`:
+// compile one model ahead of time, in the form its SolverType gives it.
+// --llvm and --asm print to standard output; --obj writes an object file
+// exporting the C ABI documented in docs/abi.md.
 
 #include <unistd.h>
 
@@ -19,6 +19,7 @@
 #include "compiler/diagnostics/render.h"
 #include "compiler/driver/command.h"
 #include "compiler/driver/console.h"
+#include "compiler/driver/solver_type_option.h"
 #include "compiler/sema/load_program.h"
 #include "runtime/output/replacement_file.h"
 
@@ -29,6 +30,7 @@ struct EmitOptions {
   std::string file;
   std::vector<std::string> import_dirs;  // -I
   std::string model;
+  std::string solver_type;  // empty: Auto
   bool llvm = false;
   bool assembly = false;
   std::string object;
@@ -80,6 +82,9 @@ std::optional<std::size_t> ChooseModel(const ir::Program& program, const EmitOpt
 int RunEmit(const EmitOptions& options) {
   int outputs = (options.llvm ? 1 : 0) + (options.assembly ? 1 : 0) + (options.object.empty() ? 0 : 1);
   if (outputs != 1) return UsageError("choose exactly one of --llvm, --asm and --obj OUT.o");
+  std::optional<ir::SolverType> solver_type =
+      options.solver_type.empty() ? ir::SolverType::Auto : ParseSolverType(options.solver_type);
+  if (!solver_type) return UsageError(SolverTypeUsageError(options.solver_type));
   std::error_code filesystem_error;
   if (!std::filesystem::is_regular_file(options.file, filesystem_error))
     return UsageError("cannot read '" + options.file + "': no such file");
@@ -99,7 +104,7 @@ int RunEmit(const EmitOptions& options) {
     return UsageError(choice_error);
   }
   const ir::ResolvedModel& model = program->models[*chosen];
-  std::optional<analysis::AnalysedModel> analysed = analysis::Analyse(model, ir::SolverType::Auto, diagnostics);
+  std::optional<analysis::AnalysedModel> analysed = analysis::Analyse(model, *solver_type, diagnostics);
   if (!analysed) {
     report();
     return kExitModelErrors;
@@ -124,6 +129,7 @@ void InstallEmit(CLI::App& app, int& exit_code) {
   command->add_option("FILE", options->file, "the .cdpm file")->required();
   AddImportPathOption(*command, options->import_dirs);
   command->add_option("--model", options->model, "the model to compile (needed when the file has several)");
+  AddSolverTypeOption(*command, options->solver_type);
   CLI::Option* llvm = command->add_flag("--llvm", options->llvm, "print the LLVM IR");
   CLI::Option* assembly = command->add_flag("--asm", options->assembly, "print the assembly for this machine");
   CLI::Option* object =

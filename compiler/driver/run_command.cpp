@@ -28,6 +28,7 @@
 #include "compiler/driver/command.h"
 #include "compiler/driver/component_analysis.h"
 #include "compiler/driver/console.h"
+#include "compiler/driver/solver_type_option.h"
 #include "compiler/sema/load_program.h"
 #include "compiler/sema/suggest.h"
 #include "runtime/integrators/linear_algebra_memory.h"
@@ -234,14 +235,10 @@ std::optional<UsageError> ChooseTarget(const ir::Program& program, const RunOpti
 
 std::optional<UsageError> ApplySolverType(const RunOptions& options, RunTarget& target) {
   if (options.solver_type.empty()) return std::nullopt;
-  static const std::map<std::string, ir::SolverType> kTypes = {
-      {"Auto", ir::SolverType::Auto}, {"ODE", ir::SolverType::Ode}, {"DAE", ir::SolverType::Dae}};
-  auto type = kTypes.find(options.solver_type);
-  if (type == kTypes.end()) {
-    return UsageError{"--solver-type must be Auto, ODE or DAE, not " + Quoted(options.solver_type)};
-  }
+  std::optional<ir::SolverType> type = ParseSolverType(options.solver_type);
+  if (!type) return UsageError{SolverTypeUsageError(options.solver_type)};
   for (PlannedComponent& component : target.components) {
-    component.solver_type = type->second;
+    component.solver_type = *type;
     component.solver_type_span = {};
   }
   return std::nullopt;
@@ -870,7 +867,7 @@ void InstallRun(CLI::App& app, int& exit_code) {
   CLI::Option* model = command->add_option("--model", options->model, "the model to run in the default application");
   command->add_option("--app", options->app, "the application to run")->excludes(model);
   command->add_option("--solver", options->solver, "the ODE or DAE algorithm (by its kind), overriding the application's");
-  command->add_option("--solver-type", options->solver_type, "SolverType: Auto, ODE or DAE");
+  AddSolverTypeOption(*command, options->solver_type);
   // One value per occurrence, so that `--set A=1 FILE` leaves FILE alone.
   command->add_option("--set", options->settings, "an integrator property, Property=Value; repeatable")
       ->allow_extra_args(false);

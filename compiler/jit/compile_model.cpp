@@ -8,6 +8,7 @@
 #include "compiler/codegen/dense_solve.h"
 #include "compiler/codegen/ir_emitter.h"
 #include "compiler/codegen/model_plan.h"
+#include "compiler/codegen/work_layout.h"
 #include "compiler/jit/jit_session.h"
 
 namespace cdpm::jit {
@@ -134,7 +135,9 @@ llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedMode
   if (!addresses) return addresses.takeError();
   statistics.native_seconds = SecondsSince(start);
 
+  const std::size_t work_size = codegen::LayOutWork(plan).size;
   runtime::CompiledModel model = std::move(plan.shell);
+  model.work_size = work_size;
   auto address_of = [&](const std::string& name) -> std::uint64_t {
     if (name.empty()) return 0;
     auto found = std::find(wanted.begin(), wanted.end(), name);

@@ -158,8 +158,7 @@ std::optional<std::string> SimulatorManager::AddComponent(ComponentSetup setup) 
     }
   }
   if (model.initialize != nullptr) {
-    const int status =
-        model.initialize(instance.p.data(), instance.y.data(), instance.yp.data(), instance.u.data(), preset.data());
+    const int status = instance.Initialize(preset.data());
     if (status != kModelOk) return "cannot evaluate the start values of " + who + ": " + ModelStatusText(status);
   }
   component->statistics.name = setup.name;

@@ -9,32 +9,25 @@
 #include <string>
 #include <vector>
 
+#include "cdpm/model_abi.h"
+
 namespace cdpm::runtime {
 
-// The C ABI of generated code. Every function returns a ModelStatus.
-extern "C" {
-// Fills, in order, every parameter whose preset flag is 0 (defaults may read
-// earlier parameters), the derived parameter slots p[parameter_count...],
-// then y, yp and u entries whose preset flag is 0. `preset` is laid out as
-// [parameters | unknowns | inputs].
-using InitializeFn = int (*)(double* p, double* y, double* yp, double* u, const unsigned char* preset);
-using OdeRhsFn = int (*)(double t, const double* y, const double* p, const double* u, double* ydot, double* out);
-using DaeResidualFn = int (*)(double t, const double* y, const double* yp, const double* p, const double* u,
-                              double* res, double* out);
-// Dense Jacobians are column-major, n x n.
-using OdeJacobianFn = int (*)(double t, const double* y, const double* p, const double* u, double* jac);
-using DaeJacobianFn = int (*)(double t, const double* y, const double* yp, const double* p, const double* u,
-                              double cj, double* jac);
-// Sparse Jacobians write the nonzeros in the order of `jacobian_pattern`.
-using OdeSparseJacobianFn = OdeJacobianFn;
-using DaeSparseJacobianFn = DaeJacobianFn;
-}
+// The C ABI of generated code (include/cdpm/model_abi.h, docs/abi.md).
+using InitializeFn = cdpm_initialize_fn*;
+using OdeRhsFn = cdpm_ode_rhs_fn*;
+using DaeResidualFn = cdpm_dae_residual_fn*;
+using OdeJacobianFn = cdpm_ode_jacobian_fn*;
+using DaeJacobianFn = cdpm_dae_jacobian_fn*;
+using OdeSparseJacobianFn = cdpm_ode_sparse_jacobian_fn*;
+using DaeSparseJacobianFn = cdpm_dae_sparse_jacobian_fn*;
 
+// The ABI's statuses by their C++ names.
 enum ModelStatus : int {
-  kModelOk = 0,
-  kModelLoopSolveFailed = 1,  // Newton on an algebraic loop did not converge
-  kModelSingularLoop = 2,     // a loop's matrix is singular at this point
-  kModelNonFinite = 3,        // a derivative, residual or output is NaN or infinite
+  kModelOk = CDPM_MODEL_OK,
+  kModelLoopSolveFailed = CDPM_MODEL_LOOP_SOLVE_FAILED,
+  kModelSingularLoop = CDPM_MODEL_SINGULAR_LOOP,
+  kModelNonFinite = CDPM_MODEL_NON_FINITE,
 };
 
 const char* ModelStatusText(int status);
@@ -61,6 +54,7 @@ struct CompiledModel {
   std::size_t unknown_count = 0;      // length of y (and yp)
   std::size_t input_count = 0;
   std::size_t output_count = 0;
+  std::size_t work_size = 0;  // doubles of work memory each instance owns (docs/abi.md)
 
   std::vector<std::string> parameter_names;
   std::vector<std::string> unknown_names;

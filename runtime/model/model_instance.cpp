@@ -11,7 +11,8 @@ ModelInstance::ModelInstance(const CompiledModel& model)
       yp(model.unknown_count, 0.0),
       out(model.output_count, 0.0),
       model_(&model),
-      scratch_(model.unknown_count, 0.0) {}
+      scratch_(model.unknown_count, 0.0),
+      work_(model.work_size, 0.0) {}
 
 namespace {
 
@@ -38,40 +39,47 @@ int ModelInstance::CheckFinite(int status, const double* values, const double* y
   return kModelNonFinite;
 }
 
+int ModelInstance::Initialize(const unsigned char* preset) {
+  return model_->initialize(p.data(), y.data(), yp.data(), u.data(), preset, work_.data());
+}
+
 int ModelInstance::Rhs(double t, const double* y_now, double* ydot) {
   ++counts_.rhs;
-  return CheckFinite(model_->ode_rhs(t, y_now, p.data(), u.data(), ydot, out.data()), ydot, y_now, nullptr);
+  const int status = model_->ode_rhs(t, y_now, p.data(), u.data(), ydot, out.data(), work_.data());
+  return CheckFinite(status, ydot, y_now, nullptr);
 }
 
 int ModelInstance::Residual(double t, const double* y_now, const double* yp_now, double* res) {
   ++counts_.rhs;
-  return CheckFinite(model_->dae_residual(t, y_now, yp_now, p.data(), u.data(), res, out.data()), res, y_now, yp_now);
+  const int status = model_->dae_residual(t, y_now, yp_now, p.data(), u.data(), res, out.data(), work_.data());
+  return CheckFinite(status, res, y_now, yp_now);
 }
 
 int ModelInstance::OdeJacobian(double t, const double* y_now, double* jac) {
   ++counts_.jacobian;
-  return model_->ode_jacobian(t, y_now, p.data(), u.data(), jac);
+  return model_->ode_jacobian(t, y_now, p.data(), u.data(), jac, work_.data());
 }
 
 int ModelInstance::DaeJacobian(double t, const double* y_now, const double* yp_now, double cj, double* jac) {
   ++counts_.jacobian;
-  return model_->dae_jacobian(t, y_now, yp_now, p.data(), u.data(), cj, jac);
+  return model_->dae_jacobian(t, y_now, yp_now, p.data(), u.data(), cj, jac, work_.data());
 }
 
 int ModelInstance::OdeSparseJacobian(double t, const double* y_now, double* values) {
   ++counts_.jacobian;
-  return model_->ode_sparse_jacobian(t, y_now, p.data(), u.data(), values);
+  return model_->ode_sparse_jacobian(t, y_now, p.data(), u.data(), values, work_.data());
 }
 
 int ModelInstance::DaeSparseJacobian(double t, const double* y_now, const double* yp_now, double cj,
                                      double* values) {
   ++counts_.jacobian;
-  return model_->dae_sparse_jacobian(t, y_now, yp_now, p.data(), u.data(), cj, values);
+  return model_->dae_sparse_jacobian(t, y_now, yp_now, p.data(), u.data(), cj, values, work_.data());
 }
 
 int ModelInstance::UpdateOutputs(double t) {
-  if (model_->dae) return model_->dae_residual(t, y.data(), yp.data(), p.data(), u.data(), scratch_.data(), out.data());
-  return model_->ode_rhs(t, y.data(), p.data(), u.data(), scratch_.data(), out.data());
+  if (model_->dae)
+    return model_->dae_residual(t, y.data(), yp.data(), p.data(), u.data(), scratch_.data(), out.data(), work_.data());
+  return model_->ode_rhs(t, y.data(), p.data(), u.data(), scratch_.data(), out.data(), work_.data());
 }
 
 }  // namespace cdpm::runtime

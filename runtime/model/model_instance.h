@@ -1,8 +1,10 @@
 #pragma once
 
 // One component's model at run time: its compiled code, parameters, held
-// inputs and current unknowns. Integrators evaluate the model through this,
-// so evaluations are counted and failures are turned into statuses.
+// inputs, current unknowns and the work memory its generated code keeps
+// (docs/abi.md). Integrators evaluate the model through this, so evaluations
+// are counted and failures are turned into statuses. Instances share nothing
+// mutable: two of them may run on two threads at once.
 
 #include <cstddef>
 #include <vector>
@@ -25,6 +27,9 @@ class ModelInstance {
 
   std::vector<double> p, u, y, yp, out;
 
+  // Fills the parameters, unknowns and inputs whose `preset` flag is 0 with
+  // their start values (the model's InitializeFn; `preset` may be null).
+  int Initialize(const unsigned char* preset);
   // Each returns a ModelStatus; a non-finite derivative, residual or output
   // (Rhs and Residual compute the outputs too) is kModelNonFinite, with its
   // index in nonfinite_index().
@@ -57,6 +62,7 @@ class ModelInstance {
   bool nonfinite_in_output_ = false;
   bool nonfinite_is_domain_error_ = false;
   std::vector<double> scratch_;
+  std::vector<double> work_;  // model().work_size doubles, zero-filled: Newton guesses and large buffers
 };
 
 }  // namespace cdpm::runtime

@@ -38,9 +38,7 @@ cdpm::ir::SolverType SolverTypeFor(std::size_t size) {
 void EvaluateOnce(const cdpm::runtime::CompiledModel& compiled) {
   cdpm::runtime::ModelInstance instance(compiled);
   std::vector<unsigned char> preset(compiled.parameter_count + compiled.unknown_count + compiled.input_count, 0);
-  if (compiled.initialize(instance.p.data(), instance.y.data(), instance.yp.data(), instance.u.data(),
-                          preset.data()) != cdpm::runtime::kModelOk)
-    return;
+  if (instance.Initialize(preset.data()) != cdpm::runtime::kModelOk) return;
   std::vector<double> values(compiled.unknown_count, 0.0);
   std::vector<double> jacobian(compiled.unknown_count * compiled.unknown_count, 0.0);
   if (compiled.dae) {

@@ -1,9 +1,15 @@
 #!/bin/sh
-# emit_and_link.sh CDPM CC SOURCE_DIR WORK_DIR: `cdpm emit --obj` a model,
-# link it into a C program with the system C compiler, run the program.
+# emit_and_link.sh CDPM CC SOURCE_DIR WORK_DIR INCLUDE_DIR SUPPORT_LIBRARY: `cdpm emit --obj`
+# two models, link each into a C program with the system C compiler as
+# docs/abi.md describes, run the programs. The ODE form of a nonlinear loop
+# calls cdpm_solve_dense, from SUPPORT_LIBRARY (libcdpm_codegen_support.a).
 set -eu
-cdpm=$1 cc=$2 source_dir=$3 work_dir=$4
+cdpm=$1 cc=$2 source_dir=$3 work_dir=$4 include_dir=$5 support=$6
 mkdir -p "$work_dir"
+flags="-std=c11 -Wall -Wextra -Werror -I $include_dir"
 "$cdpm" emit "$source_dir/decay.cdpm" --obj "$work_dir/decay.o"
-"$cc" -std=c11 -Wall -Wextra -Werror -o "$work_dir/use_decay" "$source_dir/use_decay.c" "$work_dir/decay.o" -lm
+"$cc" $flags -o "$work_dir/use_decay" "$source_dir/use_decay.c" "$work_dir/decay.o" -lm
 "$work_dir/use_decay"
+"$cdpm" emit "$source_dir/../models/friction_loop.cdpm" --solver-type ODE --obj "$work_dir/friction_loop.o"
+"$cc" $flags -o "$work_dir/use_friction" "$source_dir/use_friction.c" "$work_dir/friction_loop.o" "$support" -lm
+"$work_dir/use_friction"

@@ -90,11 +90,13 @@ void ExpectEveryConstructMatchesTheReference(const jit::CompileOptions& options)
     p.resize(compiled.parameter_storage);
     std::vector<unsigned char> preset(compiled.parameter_count + compiled.unknown_count + compiled.input_count, 0);
     for (std::size_t i = 0; i < compiled.parameter_count; ++i) preset[i] = 1;
-    std::vector<double> y = point.states, yp(2), u = point.inputs;
+    std::vector<double> y = point.states, yp(2), u = point.inputs, work(compiled.work_size);
     preset[2] = preset[3] = preset[4] = 1;
-    ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), preset.data()), runtime::kModelOk);
+    ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), preset.data(), work.data()),
+              runtime::kModelOk);
     std::vector<double> ydot(2), out(compiled.output_count);
-    ASSERT_EQ(compiled.ode_rhs(point.t, y.data(), p.data(), u.data(), ydot.data(), out.data()), runtime::kModelOk);
+    ASSERT_EQ(compiled.ode_rhs(point.t, y.data(), p.data(), u.data(), ydot.data(), out.data(), work.data()),
+              runtime::kModelOk);
 
     ReferenceEvaluator reference(model.builder.model(), point);
     EXPECT_TRUE(WithinOneUlp(ydot[0], reference.Derivative(0))) << ydot[0];
@@ -124,9 +126,10 @@ TEST(GeneratedCode, InitializeFillsDefaultsInOrderDerivedSlotsAndStarts) {
   runtime::CompiledModel compiled = CompileOrFail(model.builder.OdeInOrder());
   // sin(a*b) is parameter-only, so it is hoisted into a derived slot.
   ASSERT_GT(compiled.parameter_storage, compiled.parameter_count);
-  std::vector<double> p(compiled.parameter_storage, -99), y(2, -99), yp(2, -99), u(1, -99);
+  std::vector<double> p(compiled.parameter_storage, -99), y(2, -99), yp(2, -99), u(1, -99), work(compiled.work_size);
   std::vector<unsigned char> preset(5, 0);
-  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), preset.data()), runtime::kModelOk);
+  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), preset.data(), work.data()),
+            runtime::kModelOk);
   EXPECT_EQ(p[0], 0.75);
   EXPECT_EQ(p[1], 1.5);  // b = a * 2 reads the default of a
   EXPECT_EQ(y[0], 0.3);
@@ -139,7 +142,8 @@ TEST(GeneratedCode, InitializeFillsDefaultsInOrderDerivedSlotsAndStarts) {
   y[1] = 7.0;
   preset[0] = 1;
   preset[3] = 1;
-  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), preset.data()), runtime::kModelOk);
+  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), preset.data(), work.data()),
+            runtime::kModelOk);
   EXPECT_EQ(p[1], 4.0);
   EXPECT_EQ(y[1], 7.0);
   EXPECT_EQ(y[0], 0.3);
@@ -155,13 +159,14 @@ TEST(GeneratedCode, SmallChunksGiveTheSameResults) {
   jit::CompileOptions tiny;
   tiny.chunk_budget = 8;  // dozens of functions across several modules
   runtime::CompiledModel chunked = CompileOrFail(model.builder.OdeInOrder(), tiny);
-  std::vector<double> p(whole.parameter_storage), y(2), yp(2), u(1);
-  ASSERT_EQ(whole.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr), runtime::kModelOk);
-  std::vector<double> p2(chunked.parameter_storage), y2(2), yp2(2), u2(1);
-  ASSERT_EQ(chunked.initialize(p2.data(), y2.data(), yp2.data(), u2.data(), nullptr), runtime::kModelOk);
+  std::vector<double> p(whole.parameter_storage), y(2), yp(2), u(1), work(whole.work_size);
+  ASSERT_EQ(whole.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr, work.data()), runtime::kModelOk);
+  std::vector<double> p2(chunked.parameter_storage), y2(2), yp2(2), u2(1), work2(chunked.work_size);
+  ASSERT_EQ(chunked.initialize(p2.data(), y2.data(), yp2.data(), u2.data(), nullptr, work2.data()), runtime::kModelOk);
   std::vector<double> ydot(2), out(whole.output_count), ydot2(2), out2(whole.output_count);
-  ASSERT_EQ(whole.ode_rhs(0.5, y.data(), p.data(), u.data(), ydot.data(), out.data()), runtime::kModelOk);
-  ASSERT_EQ(chunked.ode_rhs(0.5, y2.data(), p2.data(), u2.data(), ydot2.data(), out2.data()), runtime::kModelOk);
+  ASSERT_EQ(whole.ode_rhs(0.5, y.data(), p.data(), u.data(), ydot.data(), out.data(), work.data()), runtime::kModelOk);
+  ASSERT_EQ(chunked.ode_rhs(0.5, y2.data(), p2.data(), u2.data(), ydot2.data(), out2.data(), work2.data()),
+            runtime::kModelOk);
   for (std::size_t k = 0; k < out.size(); ++k) EXPECT_TRUE(WithinOneUlp(out[k], out2[k])) << model.cases[k].name;
   EXPECT_EQ(ydot, ydot2);
 }

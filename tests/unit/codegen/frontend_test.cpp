@@ -73,8 +73,8 @@ TEST(FrontEnd, GeneratedCodeMatchesTheReferenceOnTheResolvedModel) {
   ASSERT_EQ(compiled.unknown_count, 7u);
   ASSERT_EQ(compiled.output_count, 4u);
 
-  std::vector<double> p(compiled.parameter_storage), y(7), yp(7), u(1);
-  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr), runtime::kModelOk);
+  std::vector<double> p(compiled.parameter_storage), y(7), yp(7), u(1), work(compiled.work_size);
+  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr, work.data()), runtime::kModelOk);
   EXPECT_DOUBLE_EQ(p[1], 2 * M_PI * 0.8);
   EXPECT_EQ(u[0], 0.25);
 
@@ -84,7 +84,8 @@ TEST(FrontEnd, GeneratedCodeMatchesTheReferenceOnTheResolvedModel) {
     for (double& entry : y) entry = value(random);
     double t = std::fabs(value(random)) * 10;
     std::vector<double> ydot(7), out(4);
-    ASSERT_EQ(compiled.ode_rhs(t, y.data(), p.data(), u.data(), ydot.data(), out.data()), runtime::kModelOk);
+    ASSERT_EQ(compiled.ode_rhs(t, y.data(), p.data(), u.data(), ydot.data(), out.data(), work.data()),
+              runtime::kModelOk);
     EvaluationPoint point;
     point.t = t;
     point.states = y;
@@ -124,15 +125,16 @@ model Coupled {
   ASSERT_TRUE(compiled.dae);
   ASSERT_NE(compiled.dae_jacobian, nullptr);
   std::size_t n = compiled.unknown_count;
-  std::vector<double> p(compiled.parameter_storage), y(n), yp(n), u;
-  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr), runtime::kModelOk);
+  std::vector<double> p(compiled.parameter_storage), y(n), yp(n), u, work(compiled.work_size);
+  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr, work.data()), runtime::kModelOk);
   std::mt19937 random(5);
   std::uniform_real_distribution<double> value(-1, 1);
   for (int trial = 0; trial < 20; ++trial) {
     for (double& entry : y) entry = value(random);
     for (double& entry : yp) entry = value(random);
     std::vector<double> res(n);
-    ASSERT_EQ(compiled.dae_residual(0.0, y.data(), yp.data(), p.data(), u.data(), res.data(), nullptr), runtime::kModelOk);
+    ASSERT_EQ(compiled.dae_residual(0.0, y.data(), yp.data(), p.data(), u.data(), res.data(), nullptr, work.data()),
+              runtime::kModelOk);
     EvaluationPoint point;
     point.states = y;
     point.derivatives = yp;
@@ -144,7 +146,7 @@ model Coupled {
     ASSERT_EQ(compiled.unknown_names, (std::vector<std::string>{"x", "v", "a"}));
     double v_dot = -1.05 * y[0] / (p[0] + 0.5);
     std::vector<double> exact{y[1], v_dot, v_dot + 0.1 * y[0]};
-    ASSERT_EQ(compiled.dae_residual(0.0, y.data(), exact.data(), p.data(), u.data(), res.data(), nullptr),
+    ASSERT_EQ(compiled.dae_residual(0.0, y.data(), exact.data(), p.data(), u.data(), res.data(), nullptr, work.data()),
               runtime::kModelOk);
     for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(res[i], 0.0, 1e-14) << i;
   }
@@ -195,14 +197,15 @@ model Rod {
   EXPECT_LT(folded.ir_instructions * 3, unrolled.ir_instructions);
 
   const std::size_t n = compiled.unknown_count;
-  std::vector<double> p(compiled.parameter_storage), y(n), yp(n), u;
-  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr), runtime::kModelOk);
+  std::vector<double> p(compiled.parameter_storage), y(n), yp(n), u, work(compiled.work_size);
+  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr, work.data()), runtime::kModelOk);
   std::mt19937 random(17);
   std::uniform_real_distribution<double> value(-1.2, 1.2);
   for (int trial = 0; trial < 20; ++trial) {
     for (double& entry : y) entry = value(random);
     std::vector<double> ydot(n), out(1);
-    ASSERT_EQ(compiled.ode_rhs(0.0, y.data(), p.data(), u.data(), ydot.data(), out.data()), runtime::kModelOk);
+    ASSERT_EQ(compiled.ode_rhs(0.0, y.data(), p.data(), u.data(), ydot.data(), out.data(), work.data()),
+              runtime::kModelOk);
     EvaluationPoint point;
     point.states = y;
     point.parameters = {p[0], p[1]};

@@ -61,13 +61,14 @@ TEST(Jacobian, MatchesFiniteDifferencesForEveryConstruct) {
   ASSERT_NE(compiled.ode_jacobian, nullptr);
   ASSERT_NE(compiled.ode_sparse_jacobian, nullptr);
   std::size_t n = compiled.unknown_count;
-  std::vector<double> p(compiled.parameter_storage), y(n), yp(n), u;
-  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr), runtime::kModelOk);
+  std::vector<double> p(compiled.parameter_storage), y(n), yp(n), u, work(compiled.work_size);
+  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr, work.data()), runtime::kModelOk);
   for (double start : y) EXPECT_EQ(start, 0.5);  // filled from a table: more than a few constant starts
   std::vector<unsigned char> preset(compiled.parameter_count + n, 0);
   preset[compiled.parameter_count + 3] = 1;
   y[3] = -7;
-  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), preset.data()), runtime::kModelOk);
+  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), preset.data(), work.data()),
+            runtime::kModelOk);
   EXPECT_EQ(y[3], -7);
   EXPECT_EQ(y[4], 0.5);
 
@@ -76,8 +77,9 @@ TEST(Jacobian, MatchesFiniteDifferencesForEveryConstruct) {
   for (int trial = 0; trial < 20; ++trial) {
     for (double& entry : y) entry = value(random);
     std::vector<double> dense(n * n), sparse(compiled.jacobian_pattern.nonzeros());
-    ASSERT_EQ(compiled.ode_jacobian(0.0, y.data(), p.data(), u.data(), dense.data()), runtime::kModelOk);
-    ASSERT_EQ(compiled.ode_sparse_jacobian(0.0, y.data(), p.data(), u.data(), sparse.data()), runtime::kModelOk);
+    ASSERT_EQ(compiled.ode_jacobian(0.0, y.data(), p.data(), u.data(), dense.data(), work.data()), runtime::kModelOk);
+    ASSERT_EQ(compiled.ode_sparse_jacobian(0.0, y.data(), p.data(), u.data(), sparse.data(), work.data()),
+              runtime::kModelOk);
     ExpectSparseMatchesDense(compiled, sparse, dense);
 
     auto rhs = [&](const std::vector<double>& states) {
@@ -113,8 +115,8 @@ TEST(Jacobian, DaeCombinesBothPartsWithCj) {
   ASSERT_NE(compiled.dae_residual, nullptr);
   ASSERT_NE(compiled.dae_jacobian, nullptr);
   EXPECT_EQ(compiled.differential_ids, (std::vector<double>{1, 1, 0}));
-  std::vector<double> p(compiled.parameter_storage), y(3), yp(3), u;
-  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr), runtime::kModelOk);
+  std::vector<double> p(compiled.parameter_storage), y(3), yp(3), u, work(compiled.work_size);
+  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr, work.data()), runtime::kModelOk);
   EXPECT_EQ(y, (std::vector<double>{1.0, 0.0, 0.5}));
 
   std::mt19937 random(7);
@@ -135,16 +137,19 @@ TEST(Jacobian, DaeCombinesBothPartsWithCj) {
       return values;
     };
     std::vector<double> res(3);
-    ASSERT_EQ(compiled.dae_residual(0.0, y.data(), yp.data(), p.data(), u.data(), res.data(), nullptr), runtime::kModelOk);
+    ASSERT_EQ(compiled.dae_residual(0.0, y.data(), yp.data(), p.data(), u.data(), res.data(), nullptr, work.data()),
+              runtime::kModelOk);
     std::vector<double> expected_res = residual_at(y, yp);
     for (int i = 0; i < 3; ++i) EXPECT_TRUE(WithinOneUlp(res[i], expected_res[i]));
 
     std::vector<double> by_y = FiniteDifferenceJacobian([&](const std::vector<double>& at) { return residual_at(at, yp); }, y);
     std::vector<double> by_yp = FiniteDifferenceJacobian([&](const std::vector<double>& at) { return residual_at(y, at); }, yp);
     std::vector<double> dense(9), sparse(compiled.jacobian_pattern.nonzeros());
-    ASSERT_EQ(compiled.dae_jacobian(0.0, y.data(), yp.data(), p.data(), u.data(), cj, dense.data()), runtime::kModelOk);
-    ASSERT_EQ(compiled.dae_sparse_jacobian(0.0, y.data(), yp.data(), p.data(), u.data(), cj, sparse.data()),
+    ASSERT_EQ(compiled.dae_jacobian(0.0, y.data(), yp.data(), p.data(), u.data(), cj, dense.data(), work.data()),
               runtime::kModelOk);
+    ASSERT_EQ(
+        compiled.dae_sparse_jacobian(0.0, y.data(), yp.data(), p.data(), u.data(), cj, sparse.data(), work.data()),
+        runtime::kModelOk);
     ExpectSparseMatchesDense(compiled, sparse, dense);
     for (std::size_t e = 0; e < 9; ++e) {
       double expected = by_y[e] + cj * by_yp[e];

@@ -51,20 +51,22 @@ std::vector<LoopSolve> LoopPlans(const analysis::AnalysedModel& analysed) {
 // A compiled model with its parameters and inputs at their defaults.
 struct Instance {
   runtime::CompiledModel compiled;
-  std::vector<double> p, u;
+  std::vector<double> p, u, work;
 
   explicit Instance(const analysis::AnalysedModel& analysed, const jit::CompileOptions& options = {})
       : compiled(CompileOrFail(analysed, options)) {
     p.resize(compiled.parameter_storage);
     u.resize(compiled.input_count);
+    work.resize(compiled.work_size);
     std::vector<double> y(compiled.unknown_count), yp(compiled.unknown_count);
-    EXPECT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr), runtime::kModelOk);
+    EXPECT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr, work.data()), runtime::kModelOk);
   }
   std::size_t n() const { return compiled.unknown_count; }
 
   std::vector<double> Rhs(const std::vector<double>& y) {
     std::vector<double> ydot(n()), out(compiled.output_count);
-    EXPECT_EQ(compiled.ode_rhs(0.0, y.data(), p.data(), u.data(), ydot.data(), out.data()), runtime::kModelOk);
+    EXPECT_EQ(compiled.ode_rhs(0.0, y.data(), p.data(), u.data(), ydot.data(), out.data(), work.data()),
+              runtime::kModelOk);
     return ydot;
   }
   // Dense, column-major; the sparse form is checked against it on the way.
@@ -72,8 +74,9 @@ struct Instance {
   // call's solution, so after a Newton loop the two agree to rounding only.
   std::vector<double> Jacobian(const std::vector<double>& y) {
     std::vector<double> dense(n() * n()), sparse(compiled.jacobian_pattern.nonzeros());
-    EXPECT_EQ(compiled.ode_jacobian(0.0, y.data(), p.data(), u.data(), dense.data()), runtime::kModelOk);
-    EXPECT_EQ(compiled.ode_sparse_jacobian(0.0, y.data(), p.data(), u.data(), sparse.data()), runtime::kModelOk);
+    EXPECT_EQ(compiled.ode_jacobian(0.0, y.data(), p.data(), u.data(), dense.data(), work.data()), runtime::kModelOk);
+    EXPECT_EQ(compiled.ode_sparse_jacobian(0.0, y.data(), p.data(), u.data(), sparse.data(), work.data()),
+              runtime::kModelOk);
     ExpectSparseMatchesDense(compiled, sparse, dense, 1e-12);
     return dense;
   }
@@ -359,9 +362,10 @@ TEST(LoopJacobian, SingularLoopMatrixFailsLikeTheLoopSolve) {
   std::vector<double> y{0.7};
   EXPECT_EQ(model.Rhs(y), std::vector<double>{-0.7});
   std::vector<double> dense(1), sparse(model.compiled.jacobian_pattern.nonzeros());
-  EXPECT_EQ(model.compiled.ode_jacobian(0.0, y.data(), model.p.data(), model.u.data(), dense.data()),
+  EXPECT_EQ(model.compiled.ode_jacobian(0.0, y.data(), model.p.data(), model.u.data(), dense.data(), model.work.data()),
             runtime::kModelSingularLoop);
-  EXPECT_EQ(model.compiled.ode_sparse_jacobian(0.0, y.data(), model.p.data(), model.u.data(), sparse.data()),
+  EXPECT_EQ(model.compiled.ode_sparse_jacobian(0.0, y.data(), model.p.data(), model.u.data(), sparse.data(),
+                                               model.work.data()),
             runtime::kModelSingularLoop);
 }
 
@@ -376,7 +380,7 @@ TEST(LoopJacobian, SingularLinearLoopFailsInTheJacobianToo) {
   Instance model(AnalyseForOde(builder));
   ASSERT_NE(model.compiled.ode_jacobian, nullptr);
   std::vector<double> y{0.5}, dense(1);
-  EXPECT_EQ(model.compiled.ode_jacobian(0.0, y.data(), model.p.data(), model.u.data(), dense.data()),
+  EXPECT_EQ(model.compiled.ode_jacobian(0.0, y.data(), model.p.data(), model.u.data(), dense.data(), model.work.data()),
             runtime::kModelSingularLoop);
 }
 

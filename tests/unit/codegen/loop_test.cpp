@@ -64,12 +64,14 @@ struct Evaluation {
 
 Evaluation Evaluate(const runtime::CompiledModel& compiled, std::vector<double> y) {
   std::vector<double> p(compiled.parameter_storage), start(compiled.unknown_count), yp(compiled.unknown_count);
-  std::vector<double> u(compiled.input_count);
+  std::vector<double> u(compiled.input_count), work(compiled.work_size);
   Evaluation result;
-  if (compiled.initialize(p.data(), start.data(), yp.data(), u.data(), nullptr) != runtime::kModelOk) return result;
+  if (compiled.initialize(p.data(), start.data(), yp.data(), u.data(), nullptr, work.data()) != runtime::kModelOk)
+    return result;
   result.ydot.resize(compiled.unknown_count);
   result.out.resize(compiled.output_count);
-  result.status = compiled.ode_rhs(0.0, y.data(), p.data(), u.data(), result.ydot.data(), result.out.data());
+  result.status =
+      compiled.ode_rhs(0.0, y.data(), p.data(), u.data(), result.ydot.data(), result.out.data(), work.data());
   return result;
 }
 
@@ -92,8 +94,9 @@ TEST(Loops, LinearLoopWithoutAPlanIsSolvedExactly) {
   // x' = -(2 + x) / 0.875 by hand, through the loop's sensitivity.
   ASSERT_NE(compiled.ode_jacobian, nullptr);
   std::vector<double> y{0.5}, yp(1), p(compiled.parameter_storage), u(compiled.input_count), jacobian(1);
-  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr), runtime::kModelOk);
-  ASSERT_EQ(compiled.ode_jacobian(0.0, y.data(), p.data(), u.data(), jacobian.data()), runtime::kModelOk);
+  std::vector<double> work(compiled.work_size);
+  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr, work.data()), runtime::kModelOk);
+  ASSERT_EQ(compiled.ode_jacobian(0.0, y.data(), p.data(), u.data(), jacobian.data(), work.data()), runtime::kModelOk);
   EXPECT_NEAR(jacobian[0], -1 / 0.875, 1e-15);
 }
 

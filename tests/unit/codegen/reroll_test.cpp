@@ -71,14 +71,17 @@ void ExpectSameAsUnrolled(const analysis::AnalysedModel& analysed) {
   ASSERT_NE(unrolled.ode_rhs, nullptr);
   std::size_t n = folded.unknown_count;
   std::vector<double> p(folded.parameter_storage), y(n), yp(n), u(folded.input_count);
-  ASSERT_EQ(folded.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr), runtime::kModelOk);
+  std::vector<double> work(folded.work_size), work_unrolled(unrolled.work_size);
+  ASSERT_EQ(folded.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr, work.data()), runtime::kModelOk);
   std::mt19937 random(11);
   std::uniform_real_distribution<double> value(-1.5, 1.5);
   for (int trial = 0; trial < 20; ++trial) {
     for (double& entry : y) entry = value(random);
     std::vector<double> ydot(n), ydot_unrolled(n), out(folded.output_count), out_unrolled(folded.output_count);
-    ASSERT_EQ(folded.ode_rhs(0.5, y.data(), p.data(), u.data(), ydot.data(), out.data()), runtime::kModelOk);
-    ASSERT_EQ(unrolled.ode_rhs(0.5, y.data(), p.data(), u.data(), ydot_unrolled.data(), out_unrolled.data()),
+    ASSERT_EQ(folded.ode_rhs(0.5, y.data(), p.data(), u.data(), ydot.data(), out.data(), work.data()),
+              runtime::kModelOk);
+    ASSERT_EQ(unrolled.ode_rhs(0.5, y.data(), p.data(), u.data(), ydot_unrolled.data(), out_unrolled.data(),
+                               work_unrolled.data()),
               runtime::kModelOk);
     EXPECT_EQ(ydot, ydot_unrolled);
     EXPECT_EQ(out, out_unrolled);
@@ -91,11 +94,14 @@ void ExpectSameAsUnrolled(const analysis::AnalysedModel& analysed) {
 
     std::vector<double> dense(n * n), dense_unrolled(n * n);
     std::vector<double> sparse(folded.jacobian_pattern.nonzeros()), sparse_unrolled(sparse.size());
-    ASSERT_EQ(folded.ode_jacobian(0.5, y.data(), p.data(), u.data(), dense.data()), runtime::kModelOk);
-    ASSERT_EQ(unrolled.ode_jacobian(0.5, y.data(), p.data(), u.data(), dense_unrolled.data()), runtime::kModelOk);
-    ASSERT_EQ(folded.ode_sparse_jacobian(0.5, y.data(), p.data(), u.data(), sparse.data()), runtime::kModelOk);
-    ASSERT_EQ(unrolled.ode_sparse_jacobian(0.5, y.data(), p.data(), u.data(), sparse_unrolled.data()),
+    ASSERT_EQ(folded.ode_jacobian(0.5, y.data(), p.data(), u.data(), dense.data(), work.data()), runtime::kModelOk);
+    ASSERT_EQ(unrolled.ode_jacobian(0.5, y.data(), p.data(), u.data(), dense_unrolled.data(), work_unrolled.data()),
               runtime::kModelOk);
+    ASSERT_EQ(folded.ode_sparse_jacobian(0.5, y.data(), p.data(), u.data(), sparse.data(), work.data()),
+              runtime::kModelOk);
+    ASSERT_EQ(
+        unrolled.ode_sparse_jacobian(0.5, y.data(), p.data(), u.data(), sparse_unrolled.data(), work_unrolled.data()),
+        runtime::kModelOk);
     EXPECT_EQ(dense, dense_unrolled);
     EXPECT_EQ(sparse, sparse_unrolled);
   }
@@ -211,7 +217,8 @@ TEST(Reroll, DaeResidualsAndTheirCjTermsFold) {
   runtime::CompiledModel unrolled = CompileOrFail(analysed, Unrolled());
   ASSERT_NE(compiled.dae_jacobian, nullptr);
   std::vector<double> p(compiled.parameter_storage), y(n), yp(n), u;
-  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr), runtime::kModelOk);
+  std::vector<double> work(compiled.work_size), work_unrolled(unrolled.work_size);
+  ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr, work.data()), runtime::kModelOk);
   std::mt19937 random(13);
   std::uniform_real_distribution<double> value(-1, 1);
   for (int trial = 0; trial < 10; ++trial) {
@@ -219,12 +226,16 @@ TEST(Reroll, DaeResidualsAndTheirCjTermsFold) {
     for (double& entry : yp) entry = value(random);
     const double cj = 3.5;
     std::vector<double> res(n), res_unrolled(n), dense(n * n), dense_unrolled(n * n);
-    ASSERT_EQ(compiled.dae_residual(0, y.data(), yp.data(), p.data(), u.data(), res.data(), nullptr), runtime::kModelOk);
-    ASSERT_EQ(unrolled.dae_residual(0, y.data(), yp.data(), p.data(), u.data(), res_unrolled.data(), nullptr),
+    ASSERT_EQ(compiled.dae_residual(0, y.data(), yp.data(), p.data(), u.data(), res.data(), nullptr, work.data()),
+              runtime::kModelOk);
+    ASSERT_EQ(unrolled.dae_residual(0, y.data(), yp.data(), p.data(), u.data(), res_unrolled.data(), nullptr,
+                                    work_unrolled.data()),
               runtime::kModelOk);
     EXPECT_EQ(res, res_unrolled);
-    ASSERT_EQ(compiled.dae_jacobian(0, y.data(), yp.data(), p.data(), u.data(), cj, dense.data()), runtime::kModelOk);
-    ASSERT_EQ(unrolled.dae_jacobian(0, y.data(), yp.data(), p.data(), u.data(), cj, dense_unrolled.data()),
+    ASSERT_EQ(compiled.dae_jacobian(0, y.data(), yp.data(), p.data(), u.data(), cj, dense.data(), work.data()),
+              runtime::kModelOk);
+    ASSERT_EQ(unrolled.dae_jacobian(0, y.data(), yp.data(), p.data(), u.data(), cj, dense_unrolled.data(),
+                                    work_unrolled.data()),
               runtime::kModelOk);
     EXPECT_EQ(dense, dense_unrolled);
     // By hand: dF0/dx0 = a + cj; dFi/dxi = a + cj, dFi/dx(i-1) = -2 x(i-1).

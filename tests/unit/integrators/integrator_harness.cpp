@@ -11,9 +11,7 @@ RunResult RunAlgorithm(std::string_view algorithm, const CompiledModel& model, c
   RunResult result;
   ModelInstance component(model);
   std::vector<unsigned char> preset(model.parameter_count + model.unknown_count + model.input_count, 0);
-  if (model.initialize) {
-    model.initialize(component.p.data(), component.y.data(), component.yp.data(), component.u.data(), preset.data());
-  }
+  if (model.initialize) component.Initialize(preset.data());
   std::copy(settings.parameters.begin(), settings.parameters.end(), component.p.begin());
   std::copy(settings.start_values.begin(), settings.start_values.end(), component.y.begin());
   std::copy(settings.start_derivatives.begin(), settings.start_derivatives.end(), component.yp.begin());

@@ -34,33 +34,33 @@ CompiledModel DaeModel(const char* name, std::vector<double> differential_ids, r
 }
 
 // ---- x' = -k x
-int DecayInit(double* p, double* y, double*, double*, const unsigned char* preset) {
+int DecayInit(double* p, double* y, double*, double*, const unsigned char* preset, double*) {
   if (!preset[0]) p[0] = 1.0;
   if (!preset[1]) y[0] = 1.0;
   return kModelOk;
 }
-int DecayRhs(double, const double* y, const double* p, const double*, double* ydot, double*) {
+int DecayRhs(double, const double* y, const double* p, const double*, double* ydot, double*, double*) {
   ydot[0] = -p[0] * y[0];
   return kModelOk;
 }
-int DecayJacobian(double, const double*, const double* p, const double*, double* jac) {
+int DecayJacobian(double, const double*, const double* p, const double*, double* jac, double*) {
   jac[0] = -p[0];
   return kModelOk;
 }
 
 // ---- x' = v, v' = -w^2 x
-int OscillatorInit(double* p, double* y, double*, double*, const unsigned char* preset) {
+int OscillatorInit(double* p, double* y, double*, double*, const unsigned char* preset, double*) {
   if (!preset[0]) p[0] = 1.0;
   if (!preset[1]) y[0] = 1.0;
   if (!preset[2]) y[1] = 0.0;
   return kModelOk;
 }
-int OscillatorRhs(double, const double* y, const double* p, const double*, double* ydot, double*) {
+int OscillatorRhs(double, const double* y, const double* p, const double*, double* ydot, double*, double*) {
   ydot[0] = y[1];
   ydot[1] = -p[0] * p[0] * y[0];
   return kModelOk;
 }
-int OscillatorJacobian(double, const double*, const double* p, const double*, double* jac) {
+int OscillatorJacobian(double, const double*, const double* p, const double*, double* jac, double*) {
   jac[0] = 0;                // d(x')/dx
   jac[1] = -p[0] * p[0];     // d(v')/dx
   jac[2] = 1;                // d(x')/dv
@@ -69,32 +69,33 @@ int OscillatorJacobian(double, const double*, const double* p, const double*, do
 }
 
 // ---- ROBER
-int RoberInit(double*, double* y, double* yp, double*, const unsigned char*) {
+int RoberInit(double*, double* y, double* yp, double*, const unsigned char*, double*) {
   y[0] = 1, y[1] = 0, y[2] = 0;
   yp[0] = -0.04, yp[1] = 0.04, yp[2] = 0;
   return kModelOk;
 }
-int RoberRhs(double, const double* y, const double*, const double*, double* ydot, double*) {
+int RoberRhs(double, const double* y, const double*, const double*, double* ydot, double*, double*) {
   ydot[0] = -0.04 * y[0] + 1e4 * y[1] * y[2];
   ydot[2] = 3e7 * y[1] * y[1];
   ydot[1] = -ydot[0] - ydot[2];
   return kModelOk;
 }
-int RoberJacobian(double, const double* y, const double*, const double*, double* jac) {
+int RoberJacobian(double, const double* y, const double*, const double*, double* jac, double*) {
   // column-major: jac[row + 3 * column]
   jac[0] = -0.04, jac[1] = 0.04, jac[2] = 0;
   jac[3] = 1e4 * y[2], jac[4] = -1e4 * y[2] - 6e7 * y[1], jac[5] = 6e7 * y[1];
   jac[6] = 1e4 * y[1], jac[7] = -1e4 * y[1], jac[8] = 0;
   return kModelOk;
 }
-int RoberResidual(double, const double* y, const double* yp, const double*, const double*, double* res, double*) {
+int RoberResidual(double, const double* y, const double* yp, const double*, const double*, double* res, double*,
+                  double*) {
   res[0] = yp[0] - (-0.04 * y[0] + 1e4 * y[1] * y[2]);
   res[1] = yp[1] - (0.04 * y[0] - 1e4 * y[1] * y[2] - 3e7 * y[1] * y[1]);
   res[2] = y[0] + y[1] + y[2] - 1;
   return kModelOk;
 }
-int RoberDaeJacobian(double, const double* y, const double*, const double*, const double*, double cj,
-                     double* jac) {
+int RoberDaeJacobian(double, const double* y, const double*, const double*, const double*, double cj, double* jac,
+                     double*) {
   jac[0] = 0.04 + cj, jac[1] = -0.04, jac[2] = 1;
   jac[3] = -1e4 * y[2], jac[4] = 1e4 * y[2] + 6e7 * y[1] + cj, jac[5] = 1;
   jac[6] = -1e4 * y[1], jac[7] = 1e4 * y[1], jac[8] = 1;
@@ -102,12 +103,12 @@ int RoberDaeJacobian(double, const double* y, const double*, const double*, cons
 }
 
 // ---- HIRES
-int HiresInit(double*, double* y, double*, double*, const unsigned char*) {
+int HiresInit(double*, double* y, double*, double*, const unsigned char*, double*) {
   for (int i = 0; i < 8; ++i) y[i] = 0;
   y[0] = 1, y[7] = 0.0057;
   return kModelOk;
 }
-int HiresRhs(double, const double* y, const double*, const double*, double* f, double*) {
+int HiresRhs(double, const double* y, const double*, const double*, double* f, double*, double*) {
   f[0] = -1.71 * y[0] + 0.43 * y[1] + 8.32 * y[2] + 0.0007;
   f[1] = 1.71 * y[0] - 8.75 * y[1];
   f[2] = -10.03 * y[2] + 0.43 * y[3] + 0.035 * y[4];
@@ -118,7 +119,7 @@ int HiresRhs(double, const double* y, const double*, const double*, double* f, d
   f[7] = -f[6];
   return kModelOk;
 }
-int HiresJacobian(double, const double* y, const double*, const double*, double* jac) {
+int HiresJacobian(double, const double* y, const double*, const double*, double* jac, double*) {
   for (int i = 0; i < 64; ++i) jac[i] = 0;
   auto at = [jac](int row, int column) -> double& { return jac[row + 8 * column]; };
   at(0, 0) = -1.71, at(0, 1) = 0.43, at(0, 2) = 8.32;
@@ -134,23 +135,23 @@ int HiresJacobian(double, const double* y, const double*, const double*, double*
 
 // ---- VDPOL, eps = 1e-6
 constexpr double kVdpolEps = 1e-6;
-int VdpolInit(double*, double* y, double*, double*, const unsigned char*) {
+int VdpolInit(double*, double* y, double*, double*, const unsigned char*, double*) {
   y[0] = 2, y[1] = 0;
   return kModelOk;
 }
-int VdpolRhs(double, const double* y, const double*, const double*, double* f, double*) {
+int VdpolRhs(double, const double* y, const double*, const double*, double* f, double*, double*) {
   f[0] = y[1];
   f[1] = ((1 - y[0] * y[0]) * y[1] - y[0]) / kVdpolEps;
   return kModelOk;
 }
-int VdpolJacobian(double, const double* y, const double*, const double*, double* jac) {
+int VdpolJacobian(double, const double* y, const double*, const double*, double* jac, double*) {
   jac[0] = 0, jac[1] = (-2 * y[0] * y[1] - 1) / kVdpolEps;
   jac[2] = 1, jac[3] = (1 - y[0] * y[0]) / kVdpolEps;
   return kModelOk;
 }
 
 // ---- Rotary pendulum, p = (g, l, r, m_rod, m_arm, c_rod, c_arm), u = (tau)
-int PendulumInit(double* p, double* y, double* yp, double* u, const unsigned char*) {
+int PendulumInit(double* p, double* y, double* yp, double* u, const unsigned char*, double*) {
   p[0] = 9.81, p[1] = 0.3, p[2] = 0.15, p[3] = 0.1, p[4] = 0.2, p[5] = 0.001, p[6] = 0.01;
   y[0] = 0.1, y[1] = 0, y[2] = 0, y[3] = 0;
   for (int i = 0; i < 4; ++i) yp[i] = 0;
@@ -167,7 +168,7 @@ double PendulumArmAccel(const double* y, const double* p, const double* u, doubl
          (0.5 * m_rod * r * l * y[2] * y[2] * std::sin(y[0]) - 0.5 * m_rod * r * l * dtheta_ddt * std::cos(y[0]) -
           c_arm * y[3] + u[0]);
 }
-int PendulumResidual(double, const double* y, const double* yp, const double* p, const double* u, double* res,
+int PendulumResidual(double, const double* y, const double* yp, const double* p, const double* u, double* res, double*,
                      double*) {
   res[0] = yp[0] - y[2];
   res[1] = yp[1] - y[3];
@@ -176,7 +177,7 @@ int PendulumResidual(double, const double* y, const double* yp, const double* p,
   return kModelOk;
 }
 // Both accelerations are affine in each other: a = f1 - c1 b, b = f2 - c2 a.
-int PendulumExplicitRhs(double, const double* y, const double* p, const double* u, double* ydot, double*) {
+int PendulumExplicitRhs(double, const double* y, const double* p, const double* u, double* ydot, double*, double*) {
   const double f1 = PendulumThetaAccel(y, p, 0);
   const double c1 = f1 - PendulumThetaAccel(y, p, 1);
   const double f2 = PendulumArmAccel(y, p, u, 0);
@@ -190,39 +191,40 @@ int PendulumExplicitRhs(double, const double* y, const double* p, const double* 
 }
 
 // ---- failures
-int FailingInit(double*, double* y, double*, double*, const unsigned char*) {
+int FailingInit(double*, double* y, double*, double*, const unsigned char*, double*) {
   y[0] = 1;
   return kModelOk;
 }
-int NanAfterHalfSecondRhs(double t, const double* y, const double*, const double*, double* ydot, double*) {
+int NanAfterHalfSecondRhs(double t, const double* y, const double*, const double*, double* ydot, double*, double*) {
   ydot[0] = t < 0.5 ? -y[0] : std::nan("");
   return kModelOk;
 }
-int LoopFailsAfterHalfSecondRhs(double t, const double* y, const double*, const double*, double* ydot, double*) {
+int LoopFailsAfterHalfSecondRhs(double t, const double* y, const double*, const double*, double* ydot, double*,
+                                double*) {
   ydot[0] = -y[0];
   return t < 0.5 ? kModelOk : runtime::kModelLoopSolveFailed;
 }
-int ZeroInit(double*, double* y, double*, double*, const unsigned char*) {
+int ZeroInit(double*, double* y, double*, double*, const unsigned char*, double*) {
   y[0] = 0;
   return kModelOk;
 }
-int JumpRhs(double t, const double*, const double*, const double*, double* ydot, double*) {
+int JumpRhs(double t, const double*, const double*, const double*, double* ydot, double*, double*) {
   ydot[0] = t < 0.503 ? 0 : 1e3;
   return kModelOk;
 }
-int StiffRelaxationRhs(double, const double* y, const double*, const double*, double* ydot, double*) {
+int StiffRelaxationRhs(double, const double* y, const double*, const double*, double* ydot, double*, double*) {
   ydot[0] = -1e6 * (y[0] - 1);
   return kModelOk;
 }
-int WrongSignJacobian(double, const double*, const double*, const double*, double* jac) {
+int WrongSignJacobian(double, const double*, const double*, const double*, double* jac, double*) {
   jac[0] = 1e6;
   return kModelOk;
 }
-int UnsolvableInit(double*, double* y, double* yp, double*, const unsigned char*) {
+int UnsolvableInit(double*, double* y, double* yp, double*, const unsigned char*, double*) {
   y[0] = 1, y[1] = 0, yp[0] = -1, yp[1] = 0;
   return kModelOk;
 }
-int UnsolvableResidual(double, const double* y, const double* yp, const double*, const double*, double* res,
+int UnsolvableResidual(double, const double* y, const double* yp, const double*, const double*, double* res, double*,
                        double*) {
   res[0] = yp[0] + y[0];
   res[1] = y[1] * y[1] + 1;
@@ -230,94 +232,95 @@ int UnsolvableResidual(double, const double* y, const double* yp, const double*,
 }
 
 // ---- blow-up, recoverable NaN and the DAE failure cases
-int BlowUpRhs(double, const double* y, const double*, const double*, double* ydot, double*) {
+int BlowUpRhs(double, const double* y, const double*, const double*, double* ydot, double*, double*) {
   ydot[0] = y[0] * y[0];
   return kModelOk;
 }
-int NothingToInitialize(double*, double*, double*, double*, const unsigned char*) { return kModelOk; }
-int NoDerivatives(double, const double*, const double*, const double*, double*, double*) { return kModelOk; }
-int NoResiduals(double, const double*, const double*, const double*, const double*, double*, double*) {
+int NothingToInitialize(double*, double*, double*, double*, const unsigned char*, double*) { return kModelOk; }
+int NoDerivatives(double, const double*, const double*, const double*, double*, double*, double*) { return kModelOk; }
+int NoResiduals(double, const double*, const double*, const double*, const double*, double*, double*, double*) {
   return kModelOk;
 }
-int OverflowingSecondStateInit(double*, double* y, double*, double*, const unsigned char*) {
+int OverflowingSecondStateInit(double*, double* y, double*, double*, const unsigned char*, double*) {
   y[0] = 0, y[1] = 1e308;
   return kModelOk;
 }
-int OverflowingSecondStateRhs(double, const double*, const double*, const double*, double* ydot, double*) {
+int OverflowingSecondStateRhs(double, const double*, const double*, const double*, double* ydot, double*, double*) {
   ydot[0] = 0, ydot[1] = 1e308;
   return kModelOk;
 }
-int OverflowingSecondStateJacobian(double, const double*, const double*, const double*, double* jac) {
+int OverflowingSecondStateJacobian(double, const double*, const double*, const double*, double* jac, double*) {
   std::fill(jac, jac + 4, 0.0);  // 2 x 2: neither derivative depends on the state
   return kModelOk;
 }
-int NanOnceInit(double*, double* y, double* yp, double*, const unsigned char*) {
+int NanOnceInit(double*, double* y, double* yp, double*, const unsigned char*, double*) {
   nan_once_evaluations = 0;
   y[0] = 1, yp[0] = -1;
   return kModelOk;
 }
 double NanOnDueEvaluation(double value) { return ++nan_once_evaluations == kNanOnceEvaluation ? std::nan("") : value; }
-int NanOnceRhs(double, const double* y, const double*, const double*, double* ydot, double*) {
+int NanOnceRhs(double, const double* y, const double*, const double*, double* ydot, double*, double*) {
   ydot[0] = NanOnDueEvaluation(-y[0]);
   return kModelOk;
 }
-int DaeFailureInit(double*, double* y, double* yp, double*, const unsigned char*) {
+int DaeFailureInit(double*, double* y, double* yp, double*, const unsigned char*, double*) {
   y[0] = 1, y[1] = 0, yp[0] = -1, yp[1] = 0;
   return kModelOk;
 }
 int SingularAlgebraicResidual(double, const double* y, const double* yp, const double*, const double*, double* res,
-                              double*) {
+                              double*, double*) {
   res[0] = yp[0] + y[0];
   res[1] = y[1] * y[1];
   return kModelOk;
 }
 int SingularAlgebraicJacobian(double, const double* y, const double*, const double*, const double*, double cj,
-                              double* jac) {
+                              double* jac, double*) {
   jac[0] = cj + 1, jac[1] = 0;  // column x
   jac[2] = 0, jac[3] = 2 * y[1];  // column z
   return kModelOk;
 }
-int DecoupledResidual(double t, const double* y, const double* yp, const double*, const double*, double* res,
+int DecoupledResidual(double t, const double* y, const double* yp, const double*, const double*, double* res, double*,
                       double*) {
   res[0] = yp[0] + y[0] - (t < 0.5 ? 0 : 10);
   res[1] = y[1];
   return kModelOk;
 }
 int SingularAfterHalfSecondJacobian(double t, const double*, const double*, const double*, const double*, double cj,
-                                    double* jac) {
+                                    double* jac, double*) {
   jac[0] = cj + 1, jac[1] = 0;
   jac[2] = 0, jac[3] = t < 0.5 ? 1 : 0;
   return kModelOk;
 }
-int DaeNanOnceResidual(double, const double* y, const double* yp, const double*, const double*, double* res,
+int DaeNanOnceResidual(double, const double* y, const double* yp, const double*, const double*, double* res, double*,
                        double*) {
   res[0] = NanOnDueEvaluation(yp[0] + y[0]);
   return kModelOk;
 }
-int NanResidualAfterHalfSecond(double t, const double* y, const double* yp, const double*, const double*,
-                               double* res, double*) {
+int NanResidualAfterHalfSecond(double t, const double* y, const double* yp, const double*, const double*, double* res,
+                               double*, double*) {
   res[0] = t < 0.5 ? yp[0] + y[0] : std::nan("");
   return kModelOk;
 }
-int DaeDecayInit(double*, double* y, double* yp, double*, const unsigned char*) {
+int DaeDecayInit(double*, double* y, double* yp, double*, const unsigned char*, double*) {
   y[0] = 1, yp[0] = -1;
   return kModelOk;
 }
-int DaeZeroInit(double*, double* y, double* yp, double*, const unsigned char*) {
+int DaeZeroInit(double*, double* y, double* yp, double*, const unsigned char*, double*) {
   y[0] = 0, yp[0] = 0;
   return kModelOk;
 }
-int DaeJumpResidual(double t, const double*, const double* yp, const double*, const double*, double* res, double*) {
+int DaeJumpResidual(double t, const double*, const double* yp, const double*, const double*, double* res, double*,
+                    double*) {
   res[0] = yp[0] - (t < 0.503 ? 0 : 1e3);
   return kModelOk;
 }
 int DaeStiffRelaxationResidual(double, const double* y, const double* yp, const double*, const double*, double* res,
-                               double*) {
+                               double*, double*) {
   res[0] = yp[0] + 1e6 * (y[0] - 1);
   return kModelOk;
 }
-int DaeWrongSignJacobian(double, const double*, const double*, const double*, const double*, double cj,
-                         double* jac) {
+int DaeWrongSignJacobian(double, const double*, const double*, const double*, const double*, double cj, double* jac,
+                         double*) {
   jac[0] = cj - 1e6;  // the true dF/dx + cj dF/dx' is cj + 1e6
   return kModelOk;
 }
@@ -325,11 +328,11 @@ int DaeWrongSignJacobian(double, const double*, const double*, const double*, co
 // ---- heat equation
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t n = kHeatPoints;
-int HeatInit(double*, double* y, double*, double*, const unsigned char*) {
+int HeatInit(double*, double* y, double*, double*, const unsigned char*, double*) {
   for (std::size_t i = 0; i < n; ++i) y[i] = std::sin(kPi * static_cast<double>(i + 1) / static_cast<double>(n + 1));
   return kModelOk;
 }
-int HeatRhs(double, const double* y, const double*, const double*, double* ydot, double*) {
+int HeatRhs(double, const double* y, const double*, const double*, double* ydot, double*, double*) {
   const double scale = static_cast<double>((n + 1) * (n + 1));
   for (std::size_t i = 0; i < n; ++i) {
     const double left = i > 0 ? y[i - 1] : 0.0;
@@ -339,7 +342,7 @@ int HeatRhs(double, const double* y, const double*, const double*, double* ydot,
   return kModelOk;
 }
 // Column j holds rows j-1, j, j+1 (where they exist), in that order.
-int HeatSparseJacobian(double, const double*, const double*, const double*, double* values) {
+int HeatSparseJacobian(double, const double*, const double*, const double*, double* values, double*) {
   ++heat_sparse_jacobian_calls;
   const double scale = static_cast<double>((n + 1) * (n + 1));
   std::size_t k = 0;

@@ -8,47 +8,48 @@ namespace {
 
 using Source = ResultColumn::Source;
 
-int InitializeNothing(double*, double*, double*, double*, const unsigned char*) { return kModelOk; }
+int InitializeNothing(double*, double*, double*, double*, const unsigned char*, double*) { return kModelOk; }
 
-int RampRhs(double, const double*, const double*, const double*, double* ydot, double*) {
+int RampRhs(double, const double*, const double*, const double*, double* ydot, double*, double*) {
   ydot[0] = 1;
   return kModelOk;
 }
 
-int IntegratorRhs(double, const double* y, const double*, const double* u, double* ydot, double* out) {
+int IntegratorRhs(double, const double* y, const double*, const double* u, double* ydot, double* out, double*) {
   ydot[0] = u[0];
   out[0] = 2 * y[0];
   return kModelOk;
 }
 
-int DecayInitialize(double* p, double* y, double*, double*, const unsigned char* preset) {
+int DecayInitialize(double* p, double* y, double*, double*, const unsigned char* preset, double*) {
   if (preset[0] == 0) p[0] = 1;
   if (preset[1] == 0) p[1] = 2;
   if (preset[2] == 0) y[0] = p[1];
   return kModelOk;
 }
 
-int DecayRhs(double, const double* y, const double* p, const double*, double* ydot, double*) {
+int DecayRhs(double, const double* y, const double* p, const double*, double* ydot, double*, double*) {
   ydot[0] = -p[0] * y[0];
   return kModelOk;
 }
 
-int BlowUpInitialize(double*, double* y, double*, double*, const unsigned char* preset) {
+int BlowUpInitialize(double*, double* y, double*, double*, const unsigned char* preset, double*) {
   if (preset[0] == 0) y[0] = 1;
   return kModelOk;
 }
 
-int BlowUpRhs(double, const double* y, const double*, const double*, double* ydot, double*) {
+int BlowUpRhs(double, const double* y, const double*, const double*, double* ydot, double*, double*) {
   ydot[0] = y[0] * y[0];
   return kModelOk;
 }
 
-int SlowRampRhs(double t, const double* y, const double* p, const double* u, double* ydot, double* out) {
+int SlowRampRhs(double t, const double* y, const double* p, const double* u, double* ydot, double* out,
+                double* work) {
   usleep(kSlowRampDelayMicroseconds);
-  return RampRhs(t, y, p, u, ydot, out);
+  return RampRhs(t, y, p, u, ydot, out, work);
 }
 
-int NoDerivatives(double, const double*, const double*, const double*, double*, double*) { return kModelOk; }
+int NoDerivatives(double, const double*, const double*, const double*, double*, double*, double*) { return kModelOk; }
 
 std::shared_ptr<CompiledModel> Ode(std::string name, std::vector<std::string> states, OdeRhsFn rhs) {
   auto model = std::make_shared<CompiledModel>();
