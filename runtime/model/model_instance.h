@@ -40,7 +40,8 @@ class ModelInstance {
   // Sparse Jacobians: the nonzeros in the order of model().jacobian_pattern.
   int OdeSparseJacobian(double t, const double* y, double* values);
   int DaeSparseJacobian(double t, const double* y, const double* yp, double cj, double* values);
-  // Fills `out` from the current y (and yp).
+  // Fills `out` from the current y (and yp). It runs the evaluation, so it
+  // moves the Newton start guesses as Rhs does.
   int UpdateOutputs(double t);
 
   const EvaluationCounts& counts() const { return counts_; }
