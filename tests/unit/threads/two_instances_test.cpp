@@ -41,11 +41,11 @@ ModelBuilder TwoRootLoop() {
   return builder;
 }
 
-// v[i] = k sin(x[i-1]) for 17,000 vars, all computed before any derivative
-// x[0]' = -k x[0], x[i]' = v[i] - x[i] reads them: each var has a scratch
-// slot, more than a stack buffer may hold, so ode_rhs keeps its scratch in
-// the instance's work memory, and an instance whose scratch another
-// overwrote between the two passes would read the other's vars.
+// v[i] = k sin(x[i-1]) for 17,000 vars, x[0]' = -k x[0] and
+// x[i]' = v[n-i] - x[i]: each var has a scratch slot, more than a stack buffer
+// may hold, so ode_rhs keeps its scratch in the instance's work memory. All
+// vars are computed in one pass before the next reads them, so an instance
+// whose scratch another overwrote in between would read the other's vars.
 constexpr int kChainLength = 17000;
 ModelBuilder LongChain() {
   ModelBuilder builder("LongChain");
@@ -57,7 +57,7 @@ ModelBuilder LongChain() {
     builder.Define(v[i], builder.Op(Op::Mul, k, builder.Op(Op::Sin, x[i - 1])));
   }
   builder.SetDdt(x[0], builder.Op(Op::Neg, builder.Op(Op::Mul, k, x[0])));
-  for (int i = 1; i < kChainLength; ++i) builder.SetDdt(x[i], builder.Op(Op::Sub, v[i], x[i]));
+  for (int i = 1; i < kChainLength; ++i) builder.SetDdt(x[i], builder.Op(Op::Sub, v[kChainLength - i], x[i]));
   return builder;
 }
 
@@ -127,7 +127,8 @@ TEST(TwoInstances, NewtonLoopAdvancedOnTwoThreadsAgreesBitForBit) {
 TEST(TwoInstances, ModelWithLargeBuffersAdvancedOnTwoThreadsAgreesBitForBit) {
   jit::CompileOptions options;
   options.jacobians = false;  // an explicit algorithm needs none
-  runtime::CompiledModel compiled = CompileOrFail(AnalyseForOde(LongChain()), options);
+  // In the order written (the analysis would compute each var just before its use).
+  runtime::CompiledModel compiled = CompileOrFail(LongChain().OdeInOrder(), options);
   ASSERT_GE(compiled.work_size, static_cast<std::size_t>(kChainLength - 1)) << "the vars' scratch is in work memory";
   ExpectThreadsChangeNothing(compiled, {"RungeKutta4", 0.5, {0.5, 0.9}});
 }
