@@ -2,10 +2,10 @@
 # The ThreadSanitizer stage of CI: builds, in build-tsan, only what the tests
 # labelled `tsan` need (tests/unit/threads: generated code on two threads at
 # once) with clang-14 and -fsanitize=thread (CDPM_SANITIZE_THREAD), and runs
-# them; any report fails the run. Code the JIT compiles at run time is not
-# instrumented: those tests compare results bit for bit, and
-# tests/e2e/test_emit_reentrant.py checks the generated modules for mutable
-# globals. Prints how long the build and the tests took.
+# them; any report fails the run. In this build the JIT runs LLVM's
+# ThreadSanitizer pass on the code it generates (compiler/jit/jit_session.cpp),
+# so accesses inside generated code are checked too. Prints how long the
+# build and the tests took.
 # usage: scripts/tsan.sh
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

@@ -6,10 +6,39 @@
 #include <llvm/ExecutionEngine/Orc/LLJIT.h>
 #include <llvm/ExecutionEngine/Orc/ObjectLinkingLayer.h>
 #include <llvm/ExecutionEngine/Orc/ThreadSafeModule.h>
+#include <llvm/Passes/PassBuilder.h>
+#include <llvm/Transforms/Instrumentation/ThreadSanitizer.h>
+
+// Built with ThreadSanitizer (scripts/tsan.sh): generated code is
+// instrumented too, so that its memory accesses are checked with the rest.
+#if defined(__SANITIZE_THREAD__)
+#define CDPM_JIT_THREAD_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define CDPM_JIT_THREAD_SANITIZER 1
+#endif
+#endif
 
 namespace cdpm::jit {
 
 namespace {
+
+#ifdef CDPM_JIT_THREAD_SANITIZER
+// LLVM's ThreadSanitizer pass on every function; the calls it inserts
+// (__tsan_read8, __tsan_func_entry, ...) resolve to the process's runtime.
+void InstrumentForThreadSanitizer(llvm::Module& module) {
+  llvm::FunctionAnalysisManager functions;
+  llvm::PassBuilder builder;
+  builder.registerFunctionAnalyses(functions);
+  llvm::FunctionPassManager pipeline;
+  pipeline.addPass(llvm::ThreadSanitizerPass());
+  for (llvm::Function& function : module) {
+    if (function.isDeclaration()) continue;
+    function.addFnAttr(llvm::Attribute::SanitizeThread);
+    pipeline.run(function, functions);
+  }
+}
+#endif
 
 // JITLink rather than RuntimeDyld: it places each object's sections in one
 // block and reaches other objects and the process through GOT and PLT
@@ -62,7 +91,12 @@ llvm::Expected<std::unique_ptr<Session>> Session::Create(const SessionOptions& o
               const llvm::orc::MaterializationResponsibility&) -> llvm::Expected<llvm::orc::ThreadSafeModule> {
         auto machine = CreateHostTargetMachine(level);
         if (!machine) return machine.takeError();
-        module.withModuleDo([&](llvm::Module& m) { OptimizeModule(m, **machine, level); });
+        module.withModuleDo([&](llvm::Module& m) {
+          OptimizeModule(m, **machine, level);
+#ifdef CDPM_JIT_THREAD_SANITIZER
+          InstrumentForThreadSanitizer(m);
+#endif
+        });
         return module;
       });
   return std::unique_ptr<Session>(new Session(std::move(*jit)));
