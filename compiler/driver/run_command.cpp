@@ -25,6 +25,7 @@
 #include "compiler/diagnostics/render.h"
 #include "compiler/driver/command.h"
 #include "compiler/driver/console.h"
+#include "compiler/driver/solver_type_option.h"
 #include "compiler/link/link_application.h"
 #include "compiler/sema/load_program.h"
 #include "compiler/sema/suggest.h"
@@ -57,14 +58,6 @@ struct RunOptions {
   std::string plot;
   std::string plot_vars;
 };
-
-std::optional<ir::SolverType> SolverTypeNamed(const std::string& name) {
-  static const std::map<std::string, ir::SolverType> kTypes = {
-      {"Auto", ir::SolverType::Auto}, {"ODE", ir::SolverType::Ode}, {"DAE", ir::SolverType::Dae}};
-  auto type = kTypes.find(name);
-  if (type == kTypes.end()) return std::nullopt;
-  return type->second;
-}
 
 // The signal that interrupted the run, 0 until one does; then the read end of
 // g_interrupt_pipe becomes readable, to wake a real-time sleep at once.
@@ -307,7 +300,7 @@ link::RunOverrides Request(const RunOptions& options) {
   request.model = options.model;
   request.app = options.app;
   request.solver = options.solver;
-  request.solver_type = SolverTypeNamed(options.solver_type);
+  request.solver_type = ParseSolverType(options.solver_type);
   request.properties = options.settings;
   request.params = options.params;
   request.rtol = options.rtol;
@@ -393,7 +386,7 @@ void InstallRun(CLI::App& app, int& exit_code) {
   CLI::Option* model = command->add_option("--model", options->model, "the model to run in the default application");
   command->add_option("--app", options->app, "the application to run")->excludes(model);
   command->add_option("--solver", options->solver, "the ODE or DAE algorithm (by its kind), overriding the application's");
-  command->add_option("--solver-type", options->solver_type, "SolverType: Auto, ODE or DAE");
+  AddSolverTypeOption(*command, options->solver_type);
   // One value per occurrence, so that `--set A=1 FILE` leaves FILE alone.
   command->add_option("--set", options->settings, "an integrator property, Property=Value; repeatable")
       ->allow_extra_args(false);

@@ -1,8 +1,10 @@
 #pragma once
 
 // One component's model at run time: its compiled code, parameters, held
-// inputs and current unknowns. Integrators evaluate the model through this,
-// so evaluations are counted and failures are turned into statuses.
+// inputs, current unknowns and the work memory its generated code keeps
+// (docs/abi.md). Integrators evaluate the model through this, so evaluations
+// are counted and failures are turned into statuses. Instances share nothing
+// mutable: two of them may run on two threads at once.
 
 #include <cstddef>
 #include <vector>
@@ -25,6 +27,9 @@ class ModelInstance {
 
   std::vector<double> p, u, y, yp, out;
 
+  // Fills the parameters, unknowns and inputs whose `preset` flag is 0 with
+  // their start values (the model's InitializeFn; `preset` may be null).
+  int Initialize(const unsigned char* preset);
   // Each returns a ModelStatus; a non-finite derivative, residual or output
   // (Rhs and Residual compute the outputs too) is kModelNonFinite, with its
   // index in nonfinite_index().
@@ -35,7 +40,8 @@ class ModelInstance {
   // Sparse Jacobians: the nonzeros in the order of model().jacobian_pattern.
   int OdeSparseJacobian(double t, const double* y, double* values);
   int DaeSparseJacobian(double t, const double* y, const double* yp, double cj, double* values);
-  // Fills `out` from the current y (and yp).
+  // Fills `out` from the current y (and yp). It runs the evaluation, so it
+  // moves the Newton start guesses as Rhs does.
   int UpdateOutputs(double t);
 
   const EvaluationCounts& counts() const { return counts_; }
@@ -57,6 +63,7 @@ class ModelInstance {
   bool nonfinite_in_output_ = false;
   bool nonfinite_is_domain_error_ = false;
   std::vector<double> scratch_;
+  std::vector<double> work_;  // model().work_size doubles, zero-filled: Newton guesses and large buffers
 };
 
 }  // namespace cdpm::runtime
