@@ -1,3 +1,4 @@
+add_subdirectory(refusal)
 add_subdirectory(model)
 add_subdirectory(catalogue)
 add_subdirectory(integrators)

@@ -22,6 +22,7 @@ LAYERS = [
     (0, "include/cdpm", "public headers"),
     (1, "runtime/model", "the CompiledModel seam that the compiler fills and the runtime runs"),
     (1, "runtime/catalogue", "the algorithm catalogue: names, kinds, properties, defaults"),
+    (1, "runtime/refusal", "how the runtime refuses a request: a kind and its values"),
     (2, "compiler/diagnostics", "the diagnostics registry, engine and renderers"),
     (3, "grammar", "the PEGTL grammar"),
     (4, "compiler/ast", "the syntax tree"),

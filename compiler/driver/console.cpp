@@ -9,11 +9,17 @@
 #include <string>
 
 #include "compiler/diagnostics/render.h"
+#include "compiler/link/refusal_diagnostic.h"
 
 namespace cdpm::driver {
 
 void PrintLine(Severity severity, std::string_view message) {
   std::cerr << "cdpm: " << SeverityName(severity) << ": " << EscapeControlCharacters(message) << '\n';
+}
+
+void ReportRefusal(const runtime::Refusal& refusal) {
+  const link::WordedRefusal worded = link::WordRefusal(refusal);
+  PrintLine(KindOf(worded.id).severity, worded.message);
 }
 
 bool WriteStandardOutput(std::string_view text) {

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "compiler/diagnostics/diagnostics.h"
+#include "runtime/refusal/refusal.h"
 
 namespace cdpm::driver {
 
@@ -20,6 +21,9 @@ template <typename... Args>
 void Report(DiagnosticId id, Args&&... args) {
   PrintLine(KindOf(id).severity, DiagnosticEngine::Format(id, std::forward<Args>(args)...));
 }
+
+// A refusal of the runtime, worded by the registry (compiler/link/refusal_diagnostic.h), printed at once.
+void ReportRefusal(const runtime::Refusal& refusal);
 
 // Writes all of `text` to standard output; false, after printing the error,
 // when the system refuses (a full disk, a closed pipe: EPIPE, as SIGPIPE is ignored).

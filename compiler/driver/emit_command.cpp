@@ -44,7 +44,10 @@ int Refuse(DiagnosticId id, Args&&... args) {
 // The object file appears whole or not at all: a failed write leaves no truncated object.
 int WriteObject(const std::string& path, const std::string& bytes) {
   runtime::ReplacementFile file;
-  if (std::optional<std::string> reason = file.Open(path)) return Refuse(DiagnosticId::CannotWriteFile, path, *reason);
+  if (runtime::MaybeRefusal refusal = file.Open(path)) {
+    ReportRefusal(*refusal);
+    return kExitUsage;
+  }
   std::size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t written = write(file.fd(), bytes.data() + done, bytes.size() - done);
@@ -52,7 +55,10 @@ int WriteObject(const std::string& path, const std::string& bytes) {
     if (written < 0) return Refuse(DiagnosticId::CannotWriteFile, path, std::strerror(errno));
     done += static_cast<std::size_t>(written);
   }
-  if (std::optional<std::string> reason = file.Commit()) return Refuse(DiagnosticId::CannotWriteFile, path, *reason);
+  if (runtime::MaybeRefusal refusal = file.Commit()) {
+    ReportRefusal(*refusal);
+    return kExitUsage;
+  }
   return kExitSuccess;
 }
 

@@ -165,8 +165,8 @@ int Simulate(const RunOptions& options, runtime::SimulatorManager& manager) {
   if (!plot_columns) return kExitUsage;
   runtime::OutputSink sink;
   if (!options.output.empty()) {
-    if (std::optional<std::string> error = sink.Open(options.output)) {
-      Report(DiagnosticId::OutputRefused, *error);
+    if (runtime::MaybeRefusal refusal = sink.Open(options.output)) {
+      ReportRefusal(*refusal);
       return kExitUsage;
     }
   }
@@ -261,8 +261,8 @@ bool CheckOptionsEarly(const RunOptions& options) {
     return false;
   }
   if (!options.output.empty()) {
-    if (std::optional<std::string> unwritable = runtime::OutputSink::CheckWritable(options.output)) {
-      Report(DiagnosticId::OutputRefused, *unwritable);
+    if (runtime::MaybeRefusal refusal = runtime::OutputSink::CheckWritable(options.output)) {
+      ReportRefusal(*refusal);
       return false;
     }
   }
@@ -276,8 +276,8 @@ bool CheckOptionsEarly(const RunOptions& options) {
       Report(DiagnosticId::OutputRefused, bad_name);
       return false;
     }
-    if (std::optional<std::string> unwritable = runtime::OutputSink::CheckWritable(options.plot, "the plot")) {
-      Report(DiagnosticId::OutputRefused, *unwritable);
+    if (runtime::MaybeRefusal refusal = runtime::OutputSink::CheckWritable(options.plot, "the plot")) {
+      ReportRefusal(*refusal);
       return false;
     }
   } else if (!options.plot_vars.empty()) {
@@ -377,8 +377,8 @@ int RunCommand(const RunOptions& options) {
   plan->settings.interrupt_flag = &g_interrupted;
   plan->settings.interrupt_fd = g_interrupt_pipe[0];
   runtime::SimulatorManager manager;
-  if (std::optional<std::string> error = manager.Setup(plan->settings, std::move(plan->components), std::move(plan->routes))) {
-    Report(DiagnosticId::RunSetupRefused, *error);
+  if (runtime::MaybeRefusal refusal = manager.Setup(plan->settings, std::move(plan->components), std::move(plan->routes))) {
+    ReportRefusal(*refusal);
     return kExitUsage;
   }
   for (const std::string& note : manager.StartNotes(plan->adaptive_off_hint)) Report(DiagnosticId::RunStartNote, note);

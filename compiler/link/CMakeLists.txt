@@ -7,8 +7,9 @@ add_library(cdpm_link
   embedding.cpp
   component_analysis.cpp
   link_application.cpp
+  refusal_diagnostic.cpp
   run_target.cpp)
-target_link_libraries(cdpm_link PUBLIC cdpm_options cdpm_ir cdpm_diagnostics cdpm_analysis cdpm_manager cdpm_output
+target_link_libraries(cdpm_link PUBLIC cdpm_options cdpm_ir cdpm_diagnostics cdpm_refusal cdpm_analysis cdpm_manager cdpm_output
                                 PRIVATE cdpm_sema cdpm_jit cdpm_integrators)
 # What a program outside the tree links to use include/cdpm/cdpm.h.
 add_library(cdpm::cdpm ALIAS cdpm_link)

@@ -7,6 +7,7 @@
 #include "cdpm/cdpm.h"
 #include "compiler/diagnostics/render.h"
 #include "compiler/link/link_application.h"
+#include "compiler/link/refusal_diagnostic.h"
 #include "compiler/sema/load_program.h"
 #include "runtime/output/csv_writer.h"
 
@@ -129,8 +130,8 @@ std::optional<Results> Project::Run(const RunSettings& settings, const RowCallba
   std::optional<link::RunPlan> plan = link::LinkApplication(*target, state_->program->models, *code, request, diagnostics);
   if (!plan) return std::nullopt;
   runtime::SimulatorManager manager;
-  if (std::optional<std::string> error = manager.Setup(plan->settings, std::move(plan->components), std::move(plan->routes))) {
-    diagnostics.Emit(SourceSpan{}, DiagnosticId::RunSetupRefused, *error);
+  if (runtime::MaybeRefusal refusal = manager.Setup(plan->settings, std::move(plan->components), std::move(plan->routes))) {
+    link::EmitRefusal(*refusal, diagnostics);
     return std::nullopt;
   }
   Results results;

@@ -52,21 +52,20 @@ std::size_t SlotSize(const CompiledModel& model, ValueOverride::Slot slot) {
 SimulatorManager::SimulatorManager() = default;
 SimulatorManager::~SimulatorManager() = default;
 
-std::optional<std::string> SimulatorManager::Setup(const ManagerSettings& settings,
-                                                   std::vector<ComponentSetup> components,
-                                                   std::vector<Route> routes) {
+MaybeRefusal SimulatorManager::Setup(const ManagerSettings& settings, std::vector<ComponentSetup> components,
+                                     std::vector<Route> routes) {
   settings_ = settings;
-  if (std::optional<std::string> error = TimeGrid::Make(settings.timing, grid_)) return error;
-  if (components.empty()) return std::string("the application has no components");
+  if (MaybeRefusal refusal = TimeGrid::Make(settings.timing, grid_)) return refusal;
+  if (components.empty()) return Refusal{.kind = RefusalKind::NoComponents};
   for (ComponentSetup& setup : components) {
-    if (std::optional<std::string> error = AddComponent(std::move(setup))) return error;
+    if (MaybeRefusal refusal = AddComponent(std::move(setup))) return refusal;
   }
   for (const Route& route : routes) {
-    if (std::optional<std::string> error = AddRoute(route)) return error;
+    if (MaybeRefusal refusal = AddRoute(route)) return refusal;
   }
-  if (std::optional<std::string> error = CheckMinTimeSteps()) return error;
+  if (MaybeRefusal refusal = CheckMinTimeSteps()) return refusal;
   BuildLayout();
-  return std::nullopt;
+  return {};
 }
 
 StepLimits SimulatorManager::Limits() const {
@@ -77,21 +76,23 @@ StepLimits SimulatorManager::Limits() const {
 }
 
 // A MinTimeStep above the largest step the algorithm may take cannot be met.
-std::optional<std::string> SimulatorManager::CheckMinTimeSteps() const {
+MaybeRefusal SimulatorManager::CheckMinTimeSteps() const {
   const StepLimits limits = Limits();
   for (const std::unique_ptr<Component>& component : components_) {
     const Properties& properties = component->setup.properties;
     const double max_step = EffectiveMaxStep(properties, limits);
     if (properties.min_time_step <= max_step) continue;
-    const std::string bound = properties.max_time_step > 0
-                                  ? fmt::format("MaxTimeStep = {:g}", max_step)
-                                  : fmt::format("{} = {:g} s, as MaxTimeStep is not set",
-                                                settings_.adaptive_time_step ? "1/fs" : "TimeStep", max_step);
-    return fmt::format("MinTimeStep = {:g} s is larger than the largest step {} may take ({}); lower it with "
-                       "--set MinTimeStep={:g}, or set a larger MaxTimeStep",
-                       properties.min_time_step, component->info->name, bound, max_step);
+    Refusal refusal{.kind = RefusalKind::MinTimeStepAboveMaxTimeStep,
+                    .object = component->info->name,
+                    .value = properties.min_time_step,
+                    .bound = max_step};
+    if (properties.max_time_step <= 0) {
+      refusal.kind = RefusalKind::MinTimeStepAboveSyncStep;
+      refusal.folder = settings_.adaptive_time_step ? "1/fs" : "TimeStep";
+    }
+    return refusal;
   }
-  return std::nullopt;
+  return {};
 }
 
 std::vector<std::string> SimulatorManager::StartNotes(const std::string& how_to_turn_adaptive_off) const {
@@ -118,7 +119,7 @@ std::vector<std::string> SimulatorManager::StartNotes(const std::string& how_to_
   return notes;
 }
 
-std::optional<std::string> SimulatorManager::AddComponent(ComponentSetup setup) {
+MaybeRefusal SimulatorManager::AddComponent(ComponentSetup setup) {
   auto component = std::make_unique<Component>();
   const CompiledModel& model = *setup.model;
   const std::string who = setup.name.empty() ? "model '" + model.name + "'" : "component '" + setup.name + "'";
@@ -126,23 +127,24 @@ std::optional<std::string> SimulatorManager::AddComponent(ComponentSetup setup) 
   component->info = setup.algorithm;
   const bool wants_dae = component->info->kind == AlgorithmKind::Dae;
   if (wants_dae != model.dae) {
-    return who + " is " + (model.dae ? "a DAE" : "an ODE") + " but '" + component->info->name + "' is " +
-           (wants_dae ? "a DAE" : "an ODE") + " algorithm";
+    return Refusal{.kind = model.dae ? RefusalKind::DaeModelOdeAlgorithm : RefusalKind::OdeModelDaeAlgorithm,
+                   .subject = who,
+                   .object = component->info->name};
   }
   const bool sparse = component->info->sparse_linear_solver && UsesSparseLinearSolver(model);
   if (std::optional<std::string> error =
           CheckDenseMatrixMemory(*component->info, who, model.unknown_count, sparse, AvailableMemoryBytes())) {
-    return error;
+    return Refusal{.kind = RefusalKind::DenseMatricesTooLarge, .subject = who, .reason = *error};
   }
   component->integrator = AlgorithmRegistry::Instance().Create(*component->info);
   if (component->integrator == nullptr) {
-    return "integration algorithm '" + component->info->name + "' is not available in this build";
+    return Refusal{.kind = RefusalKind::AlgorithmNotInBuild, .object = component->info->name};
   }
   component->instance = std::make_unique<ModelInstance>(model);
   ModelInstance& instance = *component->instance;
   std::vector<unsigned char> preset(model.parameter_count + model.unknown_count + model.input_count, 0);
   for (const ValueOverride& value : setup.overrides) {
-    if (value.index >= SlotSize(model, value.slot)) return "override index out of range for " + who;
+    if (value.index >= SlotSize(model, value.slot)) return Refusal{.kind = RefusalKind::OverrideOutOfRange, .subject = who};
     switch (value.slot) {
       case ValueOverride::Slot::Parameter:
         instance.p[value.index] = value.value;
@@ -161,18 +163,20 @@ std::optional<std::string> SimulatorManager::AddComponent(ComponentSetup setup) 
   if (model.initialize != nullptr) {
     const int status =
         model.initialize(instance.p.data(), instance.y.data(), instance.yp.data(), instance.u.data(), preset.data());
-    if (status != kModelOk) return "cannot evaluate the start values of " + who + ": " + ModelStatusText(status);
+    if (status != kModelOk) {
+      return Refusal{.kind = RefusalKind::StartValuesFailed, .subject = who, .reason = ModelStatusText(status)};
+    }
   }
   component->statistics.name = setup.name;
   component->statistics.algorithm = component->info->name;
   component->setup = std::move(setup);
   components_.push_back(std::move(component));
-  return std::nullopt;
+  return {};
 }
 
-std::optional<std::string> SimulatorManager::AddRoute(const Route& route) {
+MaybeRefusal SimulatorManager::AddRoute(const Route& route) {
   if (route.from_component >= components_.size() || route.to_component >= components_.size()) {
-    return std::string("a route names a component that does not exist");
+    return Refusal{.kind = RefusalKind::RouteNamesNoComponent};
   }
   Component& from = *components_[route.from_component];
   Component& to = *components_[route.to_component];
@@ -180,17 +184,18 @@ std::optional<std::string> SimulatorManager::AddRoute(const Route& route) {
   const bool from_output = route.source == ResultColumn::Source::Output;
   const std::size_t source_size = from_output ? source_model.output_count : source_model.unknown_count;
   if (route.from_index >= source_size || route.input >= to.setup.model->input_count) {
-    return "a route from component '" + from.setup.name + "' to '" + to.setup.name + "' is out of range";
+    return Refusal{.kind = RefusalKind::RouteOutOfRange, .subject = from.setup.name, .object = to.setup.name};
   }
   for (const Link& link : links_) {
     if (link.destination == &to.instance->u[route.input]) {
-      return "input '" + Prefixed(to.setup.name, to.setup.model->input_names[route.input]) + "' has two sources";
+      return Refusal{.kind = RefusalKind::InputHasTwoSources,
+                     .subject = Prefixed(to.setup.name, to.setup.model->input_names[route.input])};
     }
   }
   const double* source = from_output ? &from.instance->out[route.from_index] : &from.instance->y[route.from_index];
   from.outputs_routed = from.outputs_routed || from_output;
   links_.push_back({source, &to.instance->u[route.input], &to});
-  return std::nullopt;
+  return {};
 }
 
 void SimulatorManager::BuildLayout() {

@@ -73,9 +73,9 @@ class SimulatorManager {
   SimulatorManager& operator=(const SimulatorManager&) = delete;
 
   // Checks the settings, creates the components and their integrators and
-  // evaluates start values. Returns the error that prevents the run.
-  std::optional<std::string> Setup(const ManagerSettings& settings, std::vector<ComponentSetup> components,
-                                   std::vector<Route> routes);
+  // evaluates start values. Returns the refusal that prevents the run.
+  MaybeRefusal Setup(const ManagerSettings& settings, std::vector<ComponentSetup> components,
+                     std::vector<Route> routes);
 
   // What the user should know before the run starts: AdaptiveTimeStep that
   // has no effect, or that exchanges routed signals less often than every
@@ -98,12 +98,12 @@ class SimulatorManager {
     Component* receiver;
   };
 
-  std::optional<std::string> AddComponent(ComponentSetup setup);
-  std::optional<std::string> AddRoute(const Route& route);
+  MaybeRefusal AddComponent(ComponentSetup setup);
+  MaybeRefusal AddRoute(const Route& route);
   void BuildLayout();
   bool StretchesSyncSteps() const;
   StepLimits Limits() const;
-  std::optional<std::string> CheckMinTimeSteps() const;
+  MaybeRefusal CheckMinTimeSteps() const;
   bool InitializeIntegrators(RunOutcome& outcome);
   std::size_t ShortestStepper() const;
   bool AdvanceAll(double t, double target, bool may_stop_early, double& reached, RunOutcome& outcome);

@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <string_view>
 
@@ -10,10 +9,8 @@ namespace cdpm::runtime {
 
 namespace {
 
-std::string Number(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", value);
-  return buffer;
+Refusal Refuse(RefusalKind kind, double value, double bound = 0) {
+  return {.kind = kind, .value = value, .bound = bound};
 }
 
 // TimeStep as m/10^e with m and e whole (0.0005 = 5/10^4), from its shortest
@@ -50,31 +47,25 @@ std::int64_t WholeSteps(double period, double time_step) {
 
 }  // namespace
 
-std::optional<std::string> TimeGrid::Make(const TimingSettings& settings, TimeGrid& grid) {
-  if (!Positive(settings.time_step)) return "TimeStep must be a positive number of seconds, not " + Number(settings.time_step);
-  if (!Positive(settings.fs)) return "fs must be a positive frequency in Hz, not " + Number(settings.fs);
+MaybeRefusal TimeGrid::Make(const TimingSettings& settings, TimeGrid& grid) {
+  if (!Positive(settings.time_step)) return Refuse(RefusalKind::TimeStepNotPositive, settings.time_step);
+  if (!Positive(settings.fs)) return Refuse(RefusalKind::FsNotPositive, settings.fs);
   if (!std::isfinite(settings.stop_time) || settings.stop_time < 0) {
-    return "StopTime must be 0 or a positive number of seconds, not " + Number(settings.stop_time);
+    return Refuse(RefusalKind::StopTimeNegative, settings.stop_time);
   }
   const double cycle = 1.0 / settings.fs;
   const std::int64_t steps_per_cycle = WholeSteps(cycle, settings.time_step);
-  if (steps_per_cycle == 0) {
-    return "the cycle 1/fs = " + Number(cycle) + " s must be a whole number of TimeSteps (" +
-           Number(settings.time_step) + " s); change fs or TimeStep";
-  }
+  if (steps_per_cycle == 0) return Refuse(RefusalKind::CycleNotWholeSteps, cycle, settings.time_step);
   std::int64_t steps_per_output = steps_per_cycle;
   if (settings.output_step != 0) {
-    if (!Positive(settings.output_step)) return "the output step must be a positive number of seconds, not " + Number(settings.output_step);
+    if (!Positive(settings.output_step)) return Refuse(RefusalKind::OutputStepNotPositive, settings.output_step);
     steps_per_output = WholeSteps(settings.output_step, settings.time_step);
     if (steps_per_output == 0) {
-      return "the output step " + Number(settings.output_step) + " s is not a multiple of TimeStep (" +
-             Number(settings.time_step) + " s)";
+      return Refuse(RefusalKind::OutputStepNotWholeSteps, settings.output_step, settings.time_step);
     }
   }
   const double steps = settings.stop_time / settings.time_step;
-  if (steps > kMaxTimeSteps) {
-    return "StopTime " + Number(settings.stop_time) + " s is too many TimeSteps (" + Number(steps) + ") to count exactly";
-  }
+  if (steps > kMaxTimeSteps) return Refuse(RefusalKind::TooManyTimeSteps, settings.stop_time, steps);
   const double nearest = std::round(steps);
   const bool whole = std::fabs(steps - nearest) <= kGridRounding * std::max(1.0, nearest);
   grid.time_step_ = settings.time_step;
@@ -83,7 +74,7 @@ std::optional<std::string> TimeGrid::Make(const TimingSettings& settings, TimeGr
   grid.step_count_ = static_cast<std::int64_t>(whole ? nearest : std::ceil(steps));
   grid.steps_per_cycle_ = steps_per_cycle;
   grid.steps_per_output_ = steps_per_output;
-  return std::nullopt;
+  return {};
 }
 
 double TimeGrid::Span(std::int64_t k) const {

@@ -4,10 +4,8 @@
 // one shortened to end exactly at StopTime; cycles of 1/fs; output instants.
 
 #include <cstdint>
-#include <optional>
-#include <string>
-
 #include "runtime/catalogue/algorithm_catalogue.h"
+#include "runtime/refusal/refusal.h"
 
 namespace cdpm::runtime {
 
@@ -20,8 +18,8 @@ struct TimingSettings {
 
 class TimeGrid {
  public:
-  // The grid for `settings`, or the usage error that prevents one.
-  static std::optional<std::string> Make(const TimingSettings& settings, TimeGrid& grid);
+  // The grid for `settings`, or the refusal that prevents one.
+  static MaybeRefusal Make(const TimingSettings& settings, TimeGrid& grid);
 
   double time_step() const { return time_step_; }
   double stop_time() const { return stop_time_; }

@@ -4,5 +4,5 @@ add_library(cdpm_output
   replacement_file.cpp
   plot_writer.cpp
   progress_bar.cpp)
-target_link_libraries(cdpm_output PUBLIC cdpm_options cdpm_manager fmt::fmt)
+target_link_libraries(cdpm_output PUBLIC cdpm_options cdpm_refusal cdpm_manager fmt::fmt)
 cdpm_stage_headers(cdpm_output runtime/output)

@@ -19,38 +19,43 @@ std::string Quoted(const std::string& path) { return "'" + path + "'"; }
 
 }  // namespace
 
-std::optional<std::string> OutputSink::CheckWritable(const std::string& path, const std::string& what) {
-  const std::string cannot = "cannot write " + what + " to " + Quoted(path) + ": ";
-  if (path.empty()) return "the file name for " + what + " is empty";
+MaybeRefusal OutputSink::CheckWritable(const std::string& path, const std::string& what) {
+  const auto refuse = [&](RefusalKind kind, std::string folder = "", std::string reason = "") {
+    return Refusal{.kind = kind, .subject = path, .object = what, .folder = std::move(folder), .reason = std::move(reason)};
+  };
+  if (path.empty()) return refuse(RefusalKind::OutputNameEmpty);
   struct stat info{};
   const bool exists = stat(path.c_str(), &info) == 0;
   if (exists) {
-    if (S_ISDIR(info.st_mode)) return cannot + "it is a directory";
-    if (access(path.c_str(), W_OK) != 0) return cannot + std::strerror(errno);
-    if (!S_ISREG(info.st_mode)) return std::nullopt;  // a device or FIFO is written in place
+    if (S_ISDIR(info.st_mode)) return refuse(RefusalKind::OutputIsDirectory);
+    if (access(path.c_str(), W_OK) != 0) return refuse(RefusalKind::OutputSystemRefused, "", std::strerror(errno));
+    if (!S_ISREG(info.st_mode)) return {};  // a device or FIFO is written in place
   } else if (errno != ENOENT) {
-    return cannot + std::strerror(errno);
+    return refuse(RefusalKind::OutputSystemRefused, "", std::strerror(errno));
   }
   // A file is written as a temporary file beside it, then renamed: its folder must take new files.
   const std::string directory = DirectoryOf(path);
   if (stat(directory.c_str(), &info) != 0) {
-    if (errno == ENOENT) return cannot + "the folder " + Quoted(directory) + " does not exist";
-    return cannot + "the folder " + Quoted(directory) + ": " + std::strerror(errno);
+    if (errno == ENOENT) return refuse(RefusalKind::OutputFolderMissing, directory);
+    return refuse(RefusalKind::OutputFolderRefused, directory, std::strerror(errno));
   }
-  if (!S_ISDIR(info.st_mode)) return cannot + Quoted(directory) + " is not a folder";
+  if (!S_ISDIR(info.st_mode)) return refuse(RefusalKind::OutputFolderNotFolder, directory);
   if (access(directory.c_str(), W_OK | X_OK) != 0) {
-    return cannot + "the folder " + Quoted(directory) + ": " + std::strerror(errno);
+    return refuse(RefusalKind::OutputFolderRefused, directory, std::strerror(errno));
   }
-  return std::nullopt;
+  return {};
 }
 
-std::optional<std::string> OutputSink::Open(const std::string& path) {
-  if (std::optional<std::string> reason = file_.Open(path)) return "cannot write results to " + Quoted(path) + ": " + *reason;
+MaybeRefusal OutputSink::Open(const std::string& path) {
+  if (MaybeRefusal refusal = file_.Open(path)) {
+    refusal->object = "results";
+    return refusal;
+  }
   fd_ = file_.fd();
   to_file_ = true;
   size_ = 0;
   description_ = Quoted(path);
-  return std::nullopt;
+  return {};
 }
 
 bool OutputSink::Send(std::string_view bytes, std::size_t& sent) {
@@ -129,8 +134,8 @@ bool OutputSink::WriteNote(std::string_view note, std::size_t kept) {
 bool OutputSink::Finish() {
   if (!to_file_) return true;
   to_file_ = false;
-  if (std::optional<std::string> reason = file_.Commit()) {
-    if (error_.empty()) error_ = "cannot write results to " + description_ + ": " + *reason;
+  if (MaybeRefusal refusal = file_.Commit()) {
+    if (error_.empty()) error_ = "cannot write results to " + description_ + ": " + refusal->reason;
     return false;
   }
   return true;

@@ -8,7 +8,6 @@
 #include <sys/types.h>
 
 #include <cstddef>
-#include <optional>
 #include <string>
 #include <string_view>
 
@@ -20,12 +19,12 @@ class OutputSink {
  public:
   OutputSink() = default;  // standard output
 
-  // Whether `path` can be written, without creating or changing it; the error
-  // ("cannot write WHAT to 'path': ...") otherwise.
-  static std::optional<std::string> CheckWritable(const std::string& path, const std::string& what = "results");
+  // Whether `path` can be written, without creating or changing it; the
+  // refusal (its object `what`) otherwise.
+  static MaybeRefusal CheckWritable(const std::string& path, const std::string& what = "results");
 
-  // Opens a replacement for `path`; the error otherwise.
-  std::optional<std::string> Open(const std::string& path);
+  // Opens a replacement for `path`; the refusal (its object "results") otherwise.
+  MaybeRefusal Open(const std::string& path);
 
   // Writes `lines` (whole lines); false (with error()) when the system refuses.
   // A file then keeps the whole lines of `lines` that fitted, and no part of another.

@@ -160,8 +160,9 @@ bool PlotWriter::OnEnd(const RunOutcome&) {
     return false;
   }
   ReplacementFile plot;
-  if (std::optional<std::string> reason = plot.Open(path_)) {
-    error_ = "cannot write the plot to '" + path_ + "': " + *reason;
+  if (MaybeRefusal refusal = plot.Open(path_)) {
+    error_ = "cannot write the plot to '" + path_ + "': " +
+             (refusal->kind == RefusalKind::OutputIsDirectory ? "it is a directory" : refusal->reason);
     return false;
   }
   error_ = RunGnuplot(script.fd(), plot.fd());
@@ -170,7 +171,7 @@ bool PlotWriter::OnEnd(const RunOutcome&) {
     error_ = "gnuplot wrote nothing";
   }
   if (error_.empty()) {
-    if (std::optional<std::string> reason = plot.Commit()) error_ = *reason;
+    if (MaybeRefusal refusal = plot.Commit()) error_ = refusal->reason;
   }
   if (!error_.empty()) error_ = cannot + error_;
   return error_.empty();

@@ -8,8 +8,9 @@
 // names a device or a FIFO (/dev/null, /dev/stdout on a pipe) is written
 // directly: there is no file to replace.
 
-#include <optional>
 #include <string>
+
+#include "runtime/refusal/refusal.h"
 
 namespace cdpm::runtime {
 
@@ -20,20 +21,23 @@ class ReplacementFile {
   ReplacementFile(const ReplacementFile&) = delete;
   ReplacementFile& operator=(const ReplacementFile&) = delete;
 
-  // Creates the temporary file for `path`; the reason (strerror) otherwise.
-  std::optional<std::string> Open(const std::string& path);
+  // Creates the temporary file for `path`; otherwise OutputIsDirectory or
+  // OutputSystemRefused (with strerror) for `path`, its object left empty.
+  MaybeRefusal Open(const std::string& path);
 
   int fd() const { return fd_; }
   // Whether fd() is a regular file, which can be truncated.
   bool regular() const { return !temporary_.empty(); }
 
-  // Closes the file and renames it over the path; the reason otherwise (then nothing is left behind).
-  std::optional<std::string> Commit();
+  // Closes the open file and renames it over the path; OutputSystemRefused
+  // otherwise (then nothing is left behind).
+  MaybeRefusal Commit();
 
  private:
   void Discard();
 
   int fd_ = -1;
+  std::string path_;  // as Open was given it, for a refusal
   std::string destination_;
   std::string temporary_;  // empty when the destination is written directly
 };

@@ -3,7 +3,7 @@ target_link_libraries(cdpm_manager_test_support PUBLIC cdpm_options cdpm_manager
 
 function(cdpm_manager_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE cdpm_options cdpm_manager_test_support cdpm_output GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE cdpm_options cdpm_manager_test_support cdpm_output cdpm_link GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
 endfunction()
 

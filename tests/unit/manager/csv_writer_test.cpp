@@ -8,8 +8,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "compiler/link/refusal_diagnostic.h"
+#include "runtime/output/output_sink.h"
+
 namespace cdpm::runtime {
 namespace {
+
+// The refusal as the user reads it.
+std::string Worded(const MaybeRefusal& refusal) { return refusal ? link::WordRefusal(*refusal).message : ""; }
 
 std::string ReadFile(const std::string& path) {
   std::ifstream file(path);
@@ -32,7 +38,7 @@ class CsvWriterTest : public ::testing::Test {
   // Writes rows of (time, a, b) and ends the run with `outcome`.
   std::string Write(const std::vector<std::array<double, 3>>& rows, const RunOutcome& outcome) {
     OutputSink sink;
-    EXPECT_FALSE(sink.Open(path_).has_value());
+    EXPECT_FALSE(sink.Open(path_));
     CsvWriter writer(sink);
     double a = 0, b = 0;
     const ResultLayout layout{{"pend.theta", "T[0]"}, {&a, &b}};
@@ -82,25 +88,29 @@ TEST_F(CsvWriterTest, InterruptedRunSaysSo) {
 
 TEST(OutputSink, ReportsAFullDevice) {
   OutputSink sink;
-  ASSERT_FALSE(sink.Open("/dev/full").has_value());
+  ASSERT_FALSE(sink.Open("/dev/full"));
   EXPECT_FALSE(sink.Write("time\n"));
   EXPECT_EQ(sink.error(), "cannot write results to '/dev/full': No space left on device");
 }
 
 TEST(OutputSink, ChecksWritabilityWithoutCreatingTheFile) {
-  EXPECT_EQ(OutputSink::CheckWritable("/tmp").value_or(""), "cannot write results to '/tmp': it is a directory");
-  EXPECT_EQ(OutputSink::CheckWritable("/no/such/dir/out.csv").value_or(""),
+  EXPECT_EQ(Worded(OutputSink::CheckWritable("/tmp")), "cannot write results to '/tmp': it is a directory");
+  EXPECT_EQ(Worded(OutputSink::CheckWritable("/no/such/dir/out.csv")),
             "cannot write results to '/no/such/dir/out.csv': the folder '/no/such/dir' does not exist");
-  EXPECT_EQ(OutputSink::CheckWritable("/no/p.svg", "the plot").value_or(""),
+  const MaybeRefusal plot = OutputSink::CheckWritable("/no/p.svg", "the plot");
+  ASSERT_TRUE(plot);
+  EXPECT_EQ(plot->kind, RefusalKind::OutputFolderMissing);
+  EXPECT_EQ(plot->folder, "/no");
+  EXPECT_EQ(Worded(plot),
             "cannot write the plot to '/no/p.svg': the folder '/no' does not exist");
   const std::string fresh = "/tmp/cdpm-never-created-" + std::to_string(getpid()) + ".csv";
-  EXPECT_FALSE(OutputSink::CheckWritable(fresh).has_value());
+  EXPECT_FALSE(OutputSink::CheckWritable(fresh));
   EXPECT_NE(access(fresh.c_str(), F_OK), 0);
 }
 
 TEST(OutputSink, WriteErrorStopsTheCsvWriter) {
   OutputSink sink;
-  ASSERT_FALSE(sink.Open("/dev/full").has_value());
+  ASSERT_FALSE(sink.Open("/dev/full"));
   CsvWriter writer(sink);
   double value = 1;
   const ResultLayout layout{{"x"}, {&value}};

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "compiler/link/refusal_diagnostic.h"
 #include "tests/unit/manager/hand_models.h"
 
 namespace cdpm::runtime::testing {
@@ -122,9 +123,9 @@ struct RunResult {
 RunResult Simulate(const ManagerSettings& settings, std::vector<ComponentSetup> components, std::vector<Route> routes = {}) {
   RunResult run;
   SimulatorManager manager;
-  const std::optional<std::string> error = manager.Setup(settings, std::move(components), std::move(routes));
-  EXPECT_FALSE(error.has_value()) << *error;
-  if (error) return run;
+  const MaybeRefusal refusal = manager.Setup(settings, std::move(components), std::move(routes));
+  EXPECT_FALSE(refusal) << link::WordRefusal(*refusal).message;
+  if (refusal) return run;
   manager.AddObserver(run.rows);
   run.outcome = manager.Run();
   run.statistics = manager.statistics();
@@ -134,7 +135,8 @@ RunResult Simulate(const ManagerSettings& settings, std::vector<ComponentSetup> 
 std::string SetupError(const ManagerSettings& settings, std::vector<ComponentSetup> components,
                        std::vector<Route> routes = {}) {
   SimulatorManager manager;
-  return manager.Setup(settings, std::move(components), std::move(routes)).value_or("");
+  const MaybeRefusal refusal = manager.Setup(settings, std::move(components), std::move(routes));
+  return refusal ? link::WordRefusal(*refusal).message : "";
 }
 
 std::vector<double> Column(const RunResult& run, std::size_t column) {
@@ -432,7 +434,7 @@ TEST(SimulatorManager, SetupRejectsInconsistentApplications) {
 
 TEST(SimulatorManager, ComponentColumnsArePrefixed) {
   SimulatorManager manager;
-  ASSERT_FALSE(manager.Setup(Timing(0.001, 100, 1), {Component("pend", Integrator(), "Euler")}, {}).has_value());
+  ASSERT_FALSE(manager.Setup(Timing(0.001, 100, 1), {Component("pend", Integrator(), "Euler")}, {}));
   EXPECT_EQ(manager.layout().names, (std::vector<std::string>{"pend.y", "pend.twice_y"}));
 }
 

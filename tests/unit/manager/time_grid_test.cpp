@@ -4,19 +4,40 @@
 
 #include <cmath>
 
+#include "compiler/link/refusal_diagnostic.h"
+
 namespace cdpm::runtime {
 namespace {
 
 TimeGrid MakeGrid(TimingSettings settings) {
   TimeGrid grid;
-  const std::optional<std::string> error = TimeGrid::Make(settings, grid);
-  EXPECT_FALSE(error.has_value()) << *error;
+  const MaybeRefusal refusal = TimeGrid::Make(settings, grid);
+  EXPECT_FALSE(refusal) << link::WordRefusal(*refusal).message;
   return grid;
 }
 
+// The refusal as the user reads it.
 std::string GridError(TimingSettings settings) {
   TimeGrid grid;
-  return TimeGrid::Make(settings, grid).value_or("");
+  const MaybeRefusal refusal = TimeGrid::Make(settings, grid);
+  return refusal ? link::WordRefusal(*refusal).message : "";
+}
+
+TEST(TimeGrid, RefusesBySettingWithTheValueRefused) {
+  TimeGrid grid;
+  const MaybeRefusal step = TimeGrid::Make({-0.5, 100, 1, 0}, grid);
+  ASSERT_TRUE(step);
+  EXPECT_EQ(step->kind, RefusalKind::TimeStepNotPositive);
+  EXPECT_EQ(step->value, -0.5);
+  const MaybeRefusal cycle = TimeGrid::Make({0.003, 100, 1, 0}, grid);
+  ASSERT_TRUE(cycle);
+  EXPECT_EQ(cycle->kind, RefusalKind::CycleNotWholeSteps);
+  EXPECT_EQ(cycle->value, 0.01);
+  EXPECT_EQ(cycle->bound, 0.003);
+  const MaybeRefusal output = TimeGrid::Make({0.001, 100, 1, 0.0015}, grid);
+  ASSERT_TRUE(output);
+  EXPECT_EQ(output->kind, RefusalKind::OutputStepNotWholeSteps);
+  EXPECT_EQ(link::WordRefusal(*output).id, DiagnosticId::GridOutputStepNotWholeSteps);
 }
 
 TEST(TimeGrid, WholeNumberOfStepsEndsExactlyAtStopTime) {
