@@ -16,7 +16,7 @@ import sys
 OTHER_PROGRAMS = {
     "ctest": {"--test-dir", "--output-on-failure"},
     "cmake": {"--build"},
-    "tests/golden/update.py": {"--update"},
+    "tests/golden/update.py": {"--update", "--cdpm"},
 }
 OPTION = re.compile(r"(?<![\w-])--[a-z][a-z-]*")
 
