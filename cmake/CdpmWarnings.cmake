@@ -1,5 +1,7 @@
 add_library(cdpm_options INTERFACE)
-target_compile_options(cdpm_options INTERFACE -Wall -Wextra -Wpedantic)
+# -Werror=switch: a switch over an enum (ir::Op above all) that misses a value
+# fails the build, so it names every place a new kind must be handled.
+target_compile_options(cdpm_options INTERFACE -Wall -Wextra -Wpedantic -Werror=switch)
 target_include_directories(cdpm_options INTERFACE ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 if(CDPM_SANITIZE)
   target_compile_options(cdpm_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer

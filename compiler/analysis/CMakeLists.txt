@@ -3,7 +3,6 @@ add_library(cdpm_analysis
   dae_check.cpp
   dependency_graph.cpp
   explain_loops.cpp
-  expression_walk.cpp
   linearity.cpp
   loop_plan.cpp
   loop_report.cpp
@@ -11,6 +10,5 @@ add_library(cdpm_analysis
   node_names.cpp
   residual_form.cpp
   strongly_connected.cpp
-  structure.cpp
-  symbolic.cpp)
-target_link_libraries(cdpm_analysis PUBLIC cdpm_options cdpm_ir cdpm_diagnostics)
+  structure.cpp)
+target_link_libraries(cdpm_analysis PUBLIC cdpm_options cdpm_ir cdpm_symbolic cdpm_diagnostics)

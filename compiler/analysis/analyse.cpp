@@ -89,13 +89,13 @@ std::string_view MethodText(LoopSolve solve) {
 void PlanLoops(AnalysedModel& analysed, DiagnosticEngine& diagnostics) {
   // Only a model with loops grows its graph (interning may rehash a large table).
   if (analysed.loops.empty()) return;
-  Symbolic symbolic(analysed.model.graph);
+  symbolic::Engine engine(analysed.model.graph);
   std::size_t planned = 0;
   std::size_t unreported[4] = {0, 0, 0, 0};  // by LoopSolve
   for (EvaluationBlock& block : analysed.blocks) {
     if (!block.is_loop) continue;
     const AlgebraicLoop& loop = analysed.loops[block.loop];
-    PlanLoop(symbolic, loop, block);
+    PlanLoop(engine, block);
     if (planned++ < kShownLoopNotes) {
       diagnostics.Emit(analysed.model.span, DiagnosticId::LoopSolvedInline,
                        CycleText(analysed.model, CycleMembers(loop)), analysed.model.name, MethodText(block.solve));

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "compiler/ir/resolved_model.h"
+#include "compiler/symbolic/loop_matrix.h"
 
 namespace cdpm::analysis {
 
@@ -46,13 +47,7 @@ enum class LoopSolve : std::uint8_t {
   Newton,               // nonlinear: Newton on vector(x) = 0 with Jacobian matrix(x)
 };
 
-// An entry of a sparse matrix over a block's members, row and column being
-// positions in EvaluationBlock::members.
-struct MatrixEntry {
-  std::uint32_t row = 0;
-  std::uint32_t col = 0;
-  ir::ExprId value = ir::kNoExpr;
-};
+using symbolic::MatrixEntry;
 
 // ODE form: one block of the block-lower-triangular order. A block reads only
 // its own members and the members of earlier blocks.

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "compiler/analysis/expression_walk.h"
+#include "compiler/ir/expression_walk.h"
 #include "compiler/analysis/matching.h"
 
 namespace cdpm::analysis {
@@ -37,7 +37,7 @@ class IncidenceBuilder {
       if (seen_[unknown] != epoch_) seen_[unknown] = epoch_, leading_[unknown] = false, found.push_back(unknown);
       leading_[unknown] = leading_[unknown] || leading;
     };
-    ReachableNodes(model_.graph, root, visited_, reachable_);
+    ir::ReachableNodes(model_.graph, root, visited_, reachable_);
     std::uint32_t algebraic_base = static_cast<std::uint32_t>(model_.states.size());
     for (ir::ExprId id : reachable_) {
       const ir::Node& node = model_.graph.node(id);
@@ -54,7 +54,9 @@ class IncidenceBuilder {
           }
           break;
         }
-        default: break;
+        case ir::Op::Constant: case ir::Op::Time: case ir::Op::Parameter: case ir::Op::Input: break;
+#include "compiler/ir/operation_cases.inc"
+          break;
       }
     }
     std::sort(found.begin(), found.end());
@@ -70,7 +72,7 @@ class IncidenceBuilder {
   std::vector<bool> leading_;
   std::uint32_t epoch_ = 0;
   std::vector<std::vector<Occurrence>> of_defined_;
-  ExprVisitedSet visited_;
+  ir::ExprVisitedSet visited_;
   std::vector<ir::ExprId> reachable_;
 };
 

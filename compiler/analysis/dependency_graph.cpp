@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "compiler/analysis/expression_walk.h"
+#include "compiler/ir/expression_walk.h"
 
 namespace cdpm::analysis {
 
@@ -41,12 +41,12 @@ DependencyGraph BuildDependencyGraph(const ir::ResolvedModel& model, bool deriva
   }
 
   graph.offsets.assign(graph.node_count + 1, 0);
-  ExprVisitedSet visited;
+  ir::ExprVisitedSet visited;
   std::vector<ir::ExprId> reachable;
   for (std::uint32_t node = 0; node < graph.node_count; ++node) {
     graph.offsets[node] = static_cast<std::uint32_t>(graph.targets.size());
     if (graph.equation[node] == kNoEquation) continue;
-    ReachableNodes(model.graph, model.equations[graph.equation[node]].rhs, visited, reachable);
+    ir::ReachableNodes(model.graph, model.equations[graph.equation[node]].rhs, visited, reachable);
     for (ir::ExprId id : reachable) {
       const ir::Node& leaf = model.graph.node(id);
       std::uint32_t target = NodeOfLeaf(graph, leaf);

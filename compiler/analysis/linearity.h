@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "compiler/analysis/expression_walk.h"
+#include "compiler/ir/expression_walk.h"
 #include "compiler/ir/expr_graph.h"
 
 namespace cdpm::analysis {
@@ -22,7 +22,7 @@ class AffinityTest {
   enum class Degree : std::uint8_t { Free, Affine, Nonlinear };
   Degree Combine(const ir::Node& node) const;
 
-  ExprVisitedSet visited_;
+  ir::ExprVisitedSet visited_;
   std::vector<ir::ExprId> order_;
   std::vector<Degree> degree_;  // by ExprId, valid for the ids of the current walk
 };
@@ -30,7 +30,7 @@ class AffinityTest {
 template <typename IsUnknown>
 bool AffinityTest::IsAffine(const ir::ExprGraph& graph, ir::ExprId root, IsUnknown is_unknown) {
   if (root == ir::kNoExpr) return true;
-  ReachableNodes(graph, root, visited_, order_);
+  ir::ReachableNodes(graph, root, visited_, order_);
   if (degree_.size() < graph.size()) degree_.resize(graph.size(), Degree::Free);
   for (ir::ExprId id : order_) {
     const ir::Node& node = graph.node(id);

@@ -4,7 +4,7 @@
 // (SolverType ODE): exact for a linear loop, Newton for a nonlinear one.
 
 #include "compiler/analysis/analysed_model.h"
-#include "compiler/analysis/symbolic.h"
+#include "compiler/symbolic/differentiate.h"
 
 namespace cdpm::analysis {
 
@@ -12,7 +12,8 @@ namespace cdpm::analysis {
 // ones a dense LU at run time.
 inline constexpr std::size_t kMaxEliminatedLoopSize = 3;
 
-// Fills block.solve, matrix, vector, solution and determinant, growing the graph.
-void PlanLoop(Symbolic& symbolic, const AlgebraicLoop& loop, EvaluationBlock& block);
+// Fills block.solve, matrix, vector, solution and determinant from its
+// members, rhs and `linear` flag, growing the graph.
+void PlanLoop(symbolic::Engine& engine, EvaluationBlock& block);
 
 }  // namespace cdpm::analysis

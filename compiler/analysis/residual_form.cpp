@@ -1,6 +1,6 @@
 #include "compiler/analysis/residual_form.h"
 
-#include "compiler/analysis/symbolic.h"
+#include "compiler/symbolic/simplify.h"
 
 namespace cdpm::analysis {
 
@@ -64,7 +64,7 @@ ResidualSystem BuildResidualSystem(ir::ResolvedModel& model) {
     system.equation_of.push_back(kNoEquation);
   }
 
-  Symbolic symbolic(model.graph);
+  symbolic::Simplifier simplify(model.graph);
   std::uint32_t algebraic_base = static_cast<std::uint32_t>(model.states.size());
   for (std::uint32_t e = 0; e < model.equations.size(); ++e) {
     const ir::Equation& equation = model.equations[e];
@@ -73,7 +73,7 @@ ResidualSystem BuildResidualSystem(ir::ResolvedModel& model) {
     switch (equation.form) {
       case ir::EquationForm::Derivative:
         unknown = equation.target;
-        residual = symbolic.Sub(model.graph.Leaf(ir::Op::Derivative, equation.target), equation.rhs);
+        residual = simplify.Sub(model.graph.Leaf(ir::Op::Derivative, equation.target), equation.rhs);
         break;
       case ir::EquationForm::Residual:
         unknown = equation.target_kind == ir::VarKind::Algebraic ? algebraic_base + equation.target : equation.target;
@@ -82,7 +82,7 @@ ResidualSystem BuildResidualSystem(ir::ResolvedModel& model) {
       case ir::EquationForm::Definition:
         unknown = system.unknown_of_defined[equation.target];
         if (unknown != UINT32_MAX) {
-          residual = symbolic.Sub(model.graph.Leaf(ir::Op::Defined, equation.target), equation.rhs);
+          residual = simplify.Sub(model.graph.Leaf(ir::Op::Defined, equation.target), equation.rhs);
         }
         break;
     }

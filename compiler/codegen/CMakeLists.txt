@@ -4,10 +4,8 @@ add_library(cdpm_codegen_support STATIC dense_solve.cpp)
 target_link_libraries(cdpm_codegen_support PUBLIC cdpm_options)
 
 add_library(cdpm_codegen
-  simplify.cpp
-  differentiate.cpp
   model_plan.cpp
   reroll.cpp
   ir_emitter.cpp)
-target_link_libraries(cdpm_codegen PUBLIC cdpm_options cdpm_ir cdpm_analysis cdpm_runtime_model
+target_link_libraries(cdpm_codegen PUBLIC cdpm_options cdpm_ir cdpm_symbolic cdpm_analysis cdpm_runtime_model
                                            cdpm_codegen_support cdpm_llvm)

@@ -281,8 +281,11 @@ llvm::Value* ModuleEmitter::EmitOp(const ir::Node& node, llvm::Value* a, llvm::V
     case Op::Min: return b_.CreateSelect(b_.CreateFCmpOLT(y(), x()), y(), x());
     case Op::Max: return b_.CreateSelect(b_.CreateFCmpOGT(y(), x()), y(), x());
     case Op::Fmod: return b_.CreateFRem(x(), y());
-    default: CDPM_UNREACHABLE("leaves are read from their slots, never emitted as operations");
+    case Op::Constant: case Op::Time: case Op::Parameter: case Op::Input: case Op::State: case Op::Algebraic:
+    case Op::Derivative: case Op::Defined:
+      CDPM_UNREACHABLE("leaves are read from their slots, never emitted as operations");
   }
+  CDPM_UNREACHABLE("an ir::Op out of range");
 }
 
 std::optional<Slot> ModuleEmitter::MemorySlot(ExprId id) const { return plan_.ReadSlot(id, hoisting_); }
@@ -377,8 +380,6 @@ void ModuleEmitter::EmitLoop(const LoopSolve& loop) {
                                      llvm::ConstantAggregateZero::get(type),
                                      plan_.symbol_prefix + "loop_guess_" + std::to_string(loop.id));
     for (std::size_t i = 0; i < n; ++i) b_.CreateStore(b_.CreateLoad(d, guess_at(i)), Pointer(loop.members[i]));
-  } else if (loop.zero_members_first) {
-    for (const Slot& member : loop.members) b_.CreateStore(zero, Pointer(member));
   }
   cache_.clear();
   llvm::BasicBlock* before = b_.GetInsertBlock();

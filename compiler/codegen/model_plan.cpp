@@ -5,8 +5,8 @@
 #include <set>
 #include "cdpm/check.h"
 
-#include "compiler/codegen/differentiate.h"
-#include "compiler/codegen/simplify.h"
+#include "compiler/symbolic/differentiate.h"
+#include "compiler/symbolic/loop_matrix.h"
 
 namespace cdpm::codegen {
 
@@ -24,8 +24,12 @@ Slot ModelPlan::LeafSlot(const ir::Node& leaf) const {
     case Op::Derivative: return state_derivative.at(leaf.index);
     case Op::Algebraic: return algebraic_value.at(leaf.index);
     case Op::Defined: return defined_value.at(leaf.index);
-    default: CDPM_UNREACHABLE("only leaves that have storage reach LeafSlot");
+    case Op::Constant: case Op::Time:
+      CDPM_UNREACHABLE("constants and time have no storage");
+#include "compiler/ir/operation_cases.inc"
+      CDPM_UNREACHABLE("only leaves that have storage reach LeafSlot");
   }
+  CDPM_UNREACHABLE("an ir::Op out of range");
 }
 
 std::optional<Slot> ModelPlan::ReadSlot(ExprId id, bool derived_in_slots) const {
@@ -127,6 +131,7 @@ class Planner {
   const AnalysedModel& analysed_;
   const ir::ResolvedModel& model_;
   ModelPlan plan_;
+  symbolic::Engine engine_{plan_.graph};
   std::vector<std::int64_t> output_of_defined_;
   std::vector<std::int64_t> unknown_of_state_, unknown_of_algebraic_, unknown_of_defined_;
   std::uint32_t loop_count_ = 0;
@@ -218,42 +223,20 @@ void Planner::LayOutStorage() {
 }
 
 LoopSolve Planner::PlanLoop(const analysis::EvaluationBlock& block) {
-  Simplifier simplify(plan_.graph);
+  using Plan = analysis::LoopSolve;
+  CDPM_CHECK(block.solve != Plan::None, "every loop block has the analysis's plan (analysis::PlanLoop)");
   LoopSolve loop;
   loop.id = loop_count_++;
   const std::size_t size = block.members.size();
-  std::vector<ExprId> member_leaves;
-  for (const NodeRef& member : block.members) {
-    loop.members.push_back(SlotOf(member));
-    member_leaves.push_back(LeafOf(member));
-  }
-  loop.matrix.assign(size * size, simplify.Zero());
-  using Plan = analysis::LoopSolve;
-  if (block.solve != Plan::None) {
-    // The analysis's plan.
-    loop.mode = block.solve == Plan::SymbolicElimination ? LoopSolve::Mode::Elimination
-                : block.solve == Plan::DenseLu           ? LoopSolve::Mode::Linear
-                                                         : LoopSolve::Mode::Newton;
-    for (const analysis::MatrixEntry& entry : block.matrix) loop.matrix.at(entry.row * size + entry.col) = entry.value;
-    loop.vector = block.vector;
-    loop.solutions = block.solution;
-    loop.determinant = block.determinant;
-    return loop;
-  }
-  // No plan: derive one. Newton works on residual = member - rhs; a linear
-  // loop solves (I - d rhs / d members) x = rhs(0).
-  loop.mode = block.linear ? LoopSolve::Mode::Linear : LoopSolve::Mode::Newton;
-  loop.zero_members_first = block.linear;
-  for (std::size_t i = 0; i < size; ++i) {
-    loop.vector.push_back(block.linear ? block.rhs.at(i) : plan_.graph.Make(Op::Sub, member_leaves[i], block.rhs.at(i)));
-    loop.matrix[i * size + i] = simplify.One();
-    for (const LeafPartial& partial : LeafPartials(simplify, block.rhs[i])) {
-      auto found = std::find(member_leaves.begin(), member_leaves.end(), partial.leaf);
-      if (found == member_leaves.end()) continue;
-      std::size_t j = static_cast<std::size_t>(found - member_leaves.begin());
-      loop.matrix[i * size + j] = simplify.Sub(loop.matrix[i * size + j], partial.value);
-    }
-  }
+  for (const NodeRef& member : block.members) loop.members.push_back(SlotOf(member));
+  loop.mode = block.solve == Plan::SymbolicElimination ? LoopSolve::Mode::Elimination
+              : block.solve == Plan::DenseLu           ? LoopSolve::Mode::Linear
+                                                       : LoopSolve::Mode::Newton;
+  loop.matrix.assign(size * size, plan_.graph.Constant(0.0));
+  for (const analysis::MatrixEntry& entry : block.matrix) loop.matrix.at(entry.row * size + entry.col) = entry.value;
+  loop.vector = block.vector;
+  loop.solutions = block.solution;
+  loop.determinant = block.determinant;
   return loop;
 }
 
@@ -292,17 +275,16 @@ void Planner::PlanDaeResidual() {
 
 template <typename VariableOf, typename TotalOf>
 SparseRow Planner::TotalDerivative(ExprId rhs, VariableOf variable_of, TotalOf total_of) {
-  Simplifier simplify(plan_.graph);
   // (variable, term) in the order found; a stable sort groups each variable's
   // terms without reordering them, and a flat vector allocates once per row.
   SparseRow terms;
-  for (const LeafPartial& partial : LeafPartials(simplify, rhs)) {
+  for (const symbolic::LeafPartial& partial : engine_.LeafPartials(rhs)) {
     const ir::Node leaf = plan_.graph.node(partial.leaf);
     std::int64_t variable = variable_of(leaf);
     if (variable != kNotAnUnknown) {
       terms.emplace_back(static_cast<std::uint32_t>(variable), partial.value);
     } else if (const SparseRow* total = total_of(leaf)) {
-      for (const auto& [inner, derivative] : *total) terms.emplace_back(inner, simplify.Mul(partial.value, derivative));
+      for (const auto& [inner, derivative] : *total) terms.emplace_back(inner, engine_.Mul(partial.value, derivative));
     }
   }
   std::stable_sort(terms.begin(), terms.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -313,7 +295,7 @@ SparseRow Planner::TotalDerivative(ExprId rhs, VariableOf variable_of, TotalOf t
     parts.clear();
     while (last < terms.size() && terms[last].first == terms[first].first) parts.push_back(terms[last++].second);
     ExprId sum = plan_.graph.Balanced(Op::Add, parts);
-    if (!simplify.IsZero(sum)) row.emplace_back(terms[first].first, sum);
+    if (!engine_.IsZero(sum)) row.emplace_back(terms[first].first, sum);
     first = last;
   }
   return row;
@@ -357,21 +339,17 @@ ExprId Planner::SensitivityLeaf() {
 template <typename VariableOf, typename TotalOf>
 std::vector<SparseRow> Planner::LoopTotalDerivatives(const analysis::EvaluationBlock& block, VariableOf variable_of,
                                                      TotalOf total_of) {
-  Simplifier simplify(plan_.graph);
   const std::size_t size = block.members.size();
   std::vector<ExprId> member_leaves;
   for (const NodeRef& member : block.members) member_leaves.push_back(LeafOf(member));
-  std::vector<ExprId> matrix(size * size, simplify.Zero());
+  // The loop solve's own matrix, rebuilt from the equations (hash-consing
+  // returns the analysis's nodes): a hand-made plan cannot hide a singular one.
+  std::vector<ExprId> matrix(size * size, engine_.Zero());
+  for (const symbolic::MatrixEntry& entry : symbolic::IdentityMinusJacobian(engine_, block.rhs, member_leaves))
+    matrix[entry.row * size + entry.col] = entry.value;
   std::vector<std::map<std::uint32_t, ExprId>> by_y(size);
   std::set<std::uint32_t> column_set;  // of y
   for (std::size_t i = 0; i < size; ++i) {
-    matrix[i * size + i] = simplify.One();
-    for (const LeafPartial& partial : LeafPartials(simplify, block.rhs.at(i))) {
-      auto found = std::find(member_leaves.begin(), member_leaves.end(), partial.leaf);
-      if (found == member_leaves.end()) continue;
-      std::size_t k = i * size + static_cast<std::size_t>(found - member_leaves.begin());
-      matrix[k] = simplify.Sub(matrix[k], partial.value);
-    }
     // The members' own totals are still empty, so this is the part through y and earlier blocks.
     for (const auto& [column, value] : TotalDerivative(block.rhs[i], variable_of, total_of)) {
       by_y[i].emplace(column, value);
@@ -391,7 +369,7 @@ std::vector<SparseRow> Planner::LoopTotalDerivatives(const analysis::EvaluationB
     for (std::size_t c = first; c < last; ++c) {
       for (std::size_t i = 0; i < size; ++i) {
         auto found = by_y[i].find(columns[c]);
-        sensitivity.vector.push_back(found == by_y[i].end() ? simplify.Zero() : found->second);
+        sensitivity.vector.push_back(found == by_y[i].end() ? engine_.Zero() : found->second);
         ExprId leaf = SensitivityLeaf();
         sensitivity.members.push_back(plan_.LeafSlot(plan_.graph.node(leaf)));
         totals[i].emplace_back(columns[c], leaf);
@@ -439,8 +417,11 @@ void Planner::PlanDaeJacobian() {
       case Op::Derivative: return size + unknown_of_state_.at(leaf.index);
       case Op::Algebraic: return unknown_of_algebraic_.at(leaf.index);
       case Op::Defined: return unknown_of_defined_.at(leaf.index);
-      default: return kNotAnUnknown;
+      case Op::Constant: case Op::Time: case Op::Parameter: case Op::Input: return kNotAnUnknown;
+#include "compiler/ir/operation_cases.inc"
+        CDPM_UNREACHABLE("partials are taken with respect to leaves only");
     }
+    CDPM_UNREACHABLE("an ir::Op out of range");
   };
   auto total_of = [&](const ir::Node& leaf) -> const SparseRow* {
     return leaf.op == Op::Defined ? &defined_total.at(leaf.index) : nullptr;
@@ -448,14 +429,13 @@ void Planner::PlanDaeJacobian() {
   for (const analysis::EvaluationBlock& block : analysed_.explicit_blocks)
     defined_total.at(block.members.at(0).index) = TotalDerivative(block.rhs.at(0), variable_of, total_of);
 
-  Simplifier simplify(plan_.graph);
   std::vector<std::tuple<std::uint32_t, std::uint32_t, ExprId, ExprId>> entries;
   for (std::uint32_t i = 0; i < analysed_.residuals.size(); ++i) {
     std::map<std::uint32_t, std::pair<ExprId, ExprId>> columns;  // column -> (d/dy, d/dyp)
     for (const auto& [variable, value] : TotalDerivative(analysed_.residuals[i], variable_of, total_of)) {
       bool by_yp = static_cast<std::int64_t>(variable) >= size;
       std::uint32_t column = by_yp ? variable - static_cast<std::uint32_t>(size) : variable;
-      auto [it, inserted] = columns.try_emplace(column, simplify.Zero(), kNoExpr);
+      auto [it, inserted] = columns.try_emplace(column, engine_.Zero(), kNoExpr);
       (by_yp ? it->second.second : it->second.first) = value;
     }
     for (const auto& [column, parts] : columns) entries.emplace_back(column, i, parts.first, parts.second);

@@ -49,7 +49,6 @@ struct LoopSolve {
   std::vector<ir::ExprId> vector;
   std::vector<ir::ExprId> solutions;
   ir::ExprId determinant = ir::kNoExpr;
-  bool zero_members_first = false;  // Linear: vector is rhs evaluated with the members at 0
   std::uint32_t id = 0;             // names the loop's persisted Newton start guess
   // Linear only: members and vector hold this many systems with the one
   // matrix, one column of members.size() / columns entries after another.

@@ -1,2 +1,2 @@
-add_library(cdpm_ir expr_graph.cpp)
+add_library(cdpm_ir expr_graph.cpp expression_walk.cpp)
 target_link_libraries(cdpm_ir PUBLIC cdpm_options cdpm_diagnostics)

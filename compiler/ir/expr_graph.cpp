@@ -7,44 +7,6 @@
 
 namespace cdpm::ir {
 
-int Arity(Op op) {
-  switch (op) {
-    case Op::Constant: case Op::Time: case Op::Parameter: case Op::Input: case Op::State:
-    case Op::Algebraic: case Op::Derivative: case Op::Defined:
-      return 0;
-    case Op::Neg: case Op::Not: case Op::Sin: case Op::Cos: case Op::Tan: case Op::Asin: case Op::Acos:
-    case Op::Atan: case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Exp: case Op::Log: case Op::Log10:
-    case Op::Log2: case Op::Sqrt: case Op::Cbrt: case Op::Abs: case Op::Sign: case Op::Floor: case Op::Ceil:
-      return 1;
-    case Op::Select:
-      return 3;
-    default:
-      return 2;
-  }
-}
-
-bool IsLeaf(Op op) { return Arity(op) == 0; }
-
-bool IsTruthValued(Op op) {
-  switch (op) {
-    case Op::Less: case Op::LessEqual: case Op::Greater: case Op::GreaterEqual: case Op::Equal:
-    case Op::NotEqual: case Op::And: case Op::Or: case Op::Not:
-      return true;
-    default:
-      return false;
-  }
-}
-
-std::string_view OpName(Op op) {
-  static constexpr std::string_view kNames[] = {
-      "constant", "time", "parameter", "input", "state", "algebraic", "derivative", "defined",
-      "+", "-", "*", "/", "^", "neg",
-      "<", "<=", ">", ">=", "==", "!=", "&&", "||", "!", "?:",
-      "sin", "cos", "tan", "asin", "acos", "atan", "sinh", "cosh", "tanh", "exp", "log", "log10", "log2",
-      "sqrt", "cbrt", "abs", "sign", "floor", "ceil", "atan2", "hypot", "min", "max", "fmod"};
-  return kNames[static_cast<std::size_t>(op)];
-}
-
 double Apply(Op op, double a, double b, double c) {
   switch (op) {
     case Op::Add: return a + b;
@@ -88,8 +50,11 @@ double Apply(Op op, double a, double b, double c) {
     case Op::Min: return b < a ? b : a;
     case Op::Max: return b > a ? b : a;
     case Op::Fmod: return std::fmod(a, b);
-    default: CDPM_UNREACHABLE("ir::Apply is called on operations, never on leaves");
+    case Op::Constant: case Op::Time: case Op::Parameter: case Op::Input: case Op::State: case Op::Algebraic:
+    case Op::Derivative: case Op::Defined:
+      CDPM_UNREACHABLE("ir::Apply is called on operations, never on leaves");
   }
+  CDPM_UNREACHABLE("an ir::Op out of range");
 }
 
 namespace {
@@ -156,17 +121,18 @@ ExprId ExprGraph::Leaf(Op op, std::uint32_t index) {
 }
 
 ExprId ExprGraph::Make(Op op, ExprId a, ExprId b, ExprId c) {
-  Node node;
-  node.op = op;
-  node.operands = {a, b, c};
-  int arity = Arity(op);
+  const std::array<ExprId, 3> operands{a, b, c};
+  const int arity = Arity(op);
   bool all_constant = true;
-  for (int i = 0; i < arity; ++i) all_constant = all_constant && IsConstant(node.operands[i]);
+  for (int i = 0; i < arity; ++i) all_constant = all_constant && IsConstant(operands[i]);
   if (all_constant) {
     double args[3] = {0, 0, 0};
-    for (int i = 0; i < arity; ++i) args[i] = nodes_[node.operands[i]].value;
+    for (int i = 0; i < arity; ++i) args[i] = nodes_[operands[i]].value;
     return Constant(Apply(op, args[0], args[1], args[2]));
   }
+  Node node;
+  node.op = op;
+  node.operands = operands;
   return Intern(node);
 }
 

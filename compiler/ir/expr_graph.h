@@ -4,6 +4,8 @@
 // generation and the reference evaluator. Identical subexpressions get one id.
 
 #include <array>
+#include <cstddef>
+#include <iterator>
 #include <cstdint>
 #include <string_view>
 #include <unordered_map>  // kept for files that rely on it through this header
@@ -15,19 +17,34 @@ using ExprId = std::uint32_t;
 inline constexpr ExprId kNoExpr = UINT32_MAX;
 
 enum class Op : std::uint8_t {
-  // Leaves. `index` selects the element within its kind (ResolvedModel's vectors).
-  Constant, Time, Parameter, Input, State, Algebraic,
-  Derivative,  // the current value of states[index].ddt
-  Defined,     // the current value of output or var defined[index]
-  // Numbers.
-  Add, Sub, Mul, Div, Pow, Neg,
-  // Truth values (1 or 0 when evaluated), only as conditions and logic operands.
-  Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual, And, Or, Not,
-  Select,  // operands: condition, if true, if false
-  // Built-ins.
-  Sin, Cos, Tan, Asin, Acos, Atan, Sinh, Cosh, Tanh, Exp, Log, Log10, Log2, Sqrt, Cbrt, Abs, Sign, Floor, Ceil,
-  Atan2, Hypot, Min, Max, Fmod,
+#define CDPM_IR_LEAF(name, spelling) name,
+#define CDPM_IR_OP(name, arity, spelling, result, derivative, builtin, min_arguments, max_arguments) name,
+#include "compiler/ir/ops.def"
+#undef CDPM_IR_LEAF
+#undef CDPM_IR_OP
 };
+
+namespace detail {
+struct OpInfo {
+  int arity;
+  bool truth_valued;
+  std::string_view name;
+};
+inline constexpr OpInfo kOps[] = {
+#define CDPM_IR_LEAF(name, spelling) {0, false, spelling},
+#define CDPM_IR_OP(name, arity, spelling, result, derivative, builtin, min_arguments, max_arguments) \
+  {arity, std::string_view(#result) == "Truth", spelling},
+#include "compiler/ir/ops.def"
+#undef CDPM_IR_LEAF
+#undef CDPM_IR_OP
+};
+}  // namespace detail
+
+inline constexpr int Arity(Op op) { return detail::kOps[static_cast<std::size_t>(op)].arity; }
+inline constexpr bool IsLeaf(Op op) { return Arity(op) == 0; }
+inline constexpr bool IsTruthValued(Op op) { return detail::kOps[static_cast<std::size_t>(op)].truth_valued; }
+inline constexpr std::string_view OpName(Op op) { return detail::kOps[static_cast<std::size_t>(op)].name; }
+inline constexpr std::size_t kOpCount = std::size(detail::kOps);
 
 struct Node {
   Op op = Op::Constant;
@@ -35,11 +52,6 @@ struct Node {
   std::array<ExprId, 3> operands{kNoExpr, kNoExpr, kNoExpr};
   double value = 0;  // Constant
 };
-
-int Arity(Op op);
-bool IsLeaf(Op op);
-bool IsTruthValued(Op op);
-std::string_view OpName(Op op);
 
 // Scalar semantics of every non-leaf op; folding and every evaluator use these.
 double Apply(Op op, double a, double b = 0, double c = 0);

@@ -1,6 +1,7 @@
 #pragma once
 
-// The built-in functions of the language (§5) and the IR operations they lower to.
+// The built-in functions of the language (§5) and the IR operations they lower
+// to, as compiler/ir/ops.def declares them.
 
 #include <optional>
 #include <string>

@@ -1,5 +1,6 @@
 add_subdirectory(diagnostics)
 add_subdirectory(ir)
+add_subdirectory(symbolic)
 add_subdirectory(parse)
 add_subdirectory(sema)
 add_subdirectory(analysis)

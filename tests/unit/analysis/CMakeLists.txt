@@ -1,7 +1,7 @@
 add_executable(analysis_unit_tests
   model_builder.cpp
   graph_algorithms_test.cpp
-  symbolic_test.cpp
+  linearity_test.cpp
   loops_test.cpp
   dae_test.cpp
   pendulum_test.cpp

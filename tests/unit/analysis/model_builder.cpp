@@ -62,7 +62,8 @@ double Evaluate(const ir::ExprGraph& graph, ir::ExprId root, const LeafValues& v
       case ir::Op::Algebraic: value[id] = ValueOf(values.algebraics, node.index); break;
       case ir::Op::Derivative: value[id] = ValueOf(values.derivatives, node.index); break;
       case ir::Op::Defined: value[id] = ValueOf(values.defined, node.index); break;
-      default: {
+#include "compiler/ir/operation_cases.inc"
+      {
         double operands[3] = {0, 0, 0};
         for (int i = 0; i < ir::Arity(node.op); ++i) operands[i] = value[node.operands[i]];
         value[id] = ir::Apply(node.op, operands[0], operands[1], operands[2]);

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "compiler/analysis/analyse.h"
+#include "compiler/analysis/loop_plan.h"
 #include "tests/unit/codegen/jit_support.h"
 #include "tests/unit/codegen/model_builder.h"
 
@@ -37,7 +38,8 @@ ModelBuilder CosineLoop() {
   return builder;
 }
 
-// Members listed in `members` (block positions) form one loop block; the others stay single.
+// Members listed in `members` (block positions) form one loop block, planned
+// as the analysis plans loops; the others stay single.
 analysis::AnalysedModel WithLoop(const ModelBuilder& builder, std::vector<std::size_t> members, bool linear) {
   analysis::AnalysedModel single = builder.OdeInOrder();
   analysis::AnalysedModel analysed = single;
@@ -51,6 +53,8 @@ analysis::AnalysedModel WithLoop(const ModelBuilder& builder, std::vector<std::s
     loop.members.push_back(single.blocks[k].members[0]);
     loop.rhs.push_back(single.blocks[k].rhs[0]);
   }
+  symbolic::Engine engine(analysed.model.graph);
+  analysis::PlanLoop(engine, loop);
   analysed.blocks.push_back(loop);
   for (std::size_t k = 0; k < single.blocks.size(); ++k)
     if (std::find(members.begin(), members.end(), k) == members.end()) analysed.blocks.push_back(single.blocks[k]);
@@ -79,7 +83,7 @@ std::optional<analysis::AnalysedModel> AnalyseForOde(const ModelBuilder& builder
   return analysis::Analyse(builder.model(), ir::SolverType::Ode, diagnostics);
 }
 
-TEST(Loops, LinearLoopWithoutAPlanIsSolvedExactly) {
+TEST(Loops, HandBuiltLinearLoopIsSolvedExactly) {
   runtime::CompiledModel compiled = CompileOrFail(WithLoop(LinearLoop(), {1, 2}, true));
   for (double x : {0.5, -3.0, 10.0}) {
     Evaluation result = Evaluate(compiled, {x});

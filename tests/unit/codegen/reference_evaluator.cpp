@@ -35,7 +35,8 @@ double ReferenceEvaluator::Evaluate(ir::ExprId id) {
     case ir::Op::Algebraic: value = point_.algebraics.at(node.index); break;
     case ir::Op::Derivative: value = Derivative(node.index); break;
     case ir::Op::Defined: value = Defined(node.index); break;
-    default: {
+#include "compiler/ir/operation_cases.inc"
+    {
       double operands[3] = {0, 0, 0};
       for (int i = 0; i < ir::Arity(node.op); ++i) operands[i] = Evaluate(node.operands[i]);
       value = ir::Apply(node.op, operands[0], operands[1], operands[2]);

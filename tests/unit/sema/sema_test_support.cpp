@@ -81,7 +81,8 @@ double Evaluate(const ir::ResolvedModel& model, ir::ExprId expr, const LeafValue
     case ir::Op::Algebraic: return Leaf(values.algebraics, node.index);
     case ir::Op::Derivative: return Leaf(values.derivatives, node.index);
     case ir::Op::Defined: return Leaf(values.defined, node.index);
-    default: break;
+#include "compiler/ir/operation_cases.inc"
+      break;
   }
   double operands[3] = {0, 0, 0};
   for (int i = 0; i < ir::Arity(node.op); ++i) operands[i] = Evaluate(model, node.operands[i], values);

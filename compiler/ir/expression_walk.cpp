@@ -1,8 +1,8 @@
-#include "compiler/analysis/expression_walk.h"
+#include "compiler/ir/expression_walk.h"
 
 #include <algorithm>
 
-namespace cdpm::analysis {
+namespace cdpm::ir {
 
 void ExprVisitedSet::Reset(std::size_t graph_size) {
   if (stamp_.size() < graph_size) stamp_.resize(graph_size, 0);
@@ -12,30 +12,30 @@ void ExprVisitedSet::Reset(std::size_t graph_size) {
   }
 }
 
-bool ExprVisitedSet::Insert(ir::ExprId id) {
+bool ExprVisitedSet::Insert(ExprId id) {
   if (stamp_[id] == epoch_) return false;
   stamp_[id] = epoch_;
   return true;
 }
 
-void ReachableNodes(const ir::ExprGraph& graph, ir::ExprId root, ExprVisitedSet& visited,
-                    std::vector<ir::ExprId>& out) {
+void ReachableNodes(const ExprGraph& graph, ExprId root, ExprVisitedSet& visited,
+                    std::vector<ExprId>& out) {
   out.clear();
   visited.Reset(graph.size());
-  if (root == ir::kNoExpr) return;
-  std::vector<ir::ExprId> pending{root};
+  if (root == kNoExpr) return;
+  std::vector<ExprId> pending{root};
   visited.Insert(root);
   while (!pending.empty()) {
-    ir::ExprId id = pending.back();
+    ExprId id = pending.back();
     pending.pop_back();
     out.push_back(id);
-    const ir::Node& node = graph.node(id);
-    for (int i = 0; i < ir::Arity(node.op); ++i) {
-      ir::ExprId operand = node.operands[i];
+    const Node& node = graph.node(id);
+    for (int i = 0; i < Arity(node.op); ++i) {
+      ExprId operand = node.operands[i];
       if (visited.Insert(operand)) pending.push_back(operand);
     }
   }
   std::sort(out.begin(), out.end());
 }
 
-}  // namespace cdpm::analysis
+}  // namespace cdpm::ir

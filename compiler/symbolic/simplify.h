@@ -1,16 +1,22 @@
 #pragma once
 
-// Constructors for derivative expressions that drop structural zeros and
-// ones. They are used for Jacobians only, never for the model's own
-// equations, whose IEEE results stay exactly as written.
+// Constructors that drop structural zeros and ones. The one contract for
+// every expression the symbolic library builds:
+//
+// They are used for derivative expressions and for the algebraic
+// reformulations built from them (a loop's matrix, its right-hand side with
+// the members at zero, Cramer's rule, a residual `x - rhs`), never to rewrite
+// the model's own equations, whose IEEE results stay exactly as written.
 //
 // Documented deviations: x*0, 0*x and 0/x give 0 even when x is NaN or
 // infinite (a zero partial means "does not depend", not "multiply by zero"),
-// and x+0 gives x, so a -0 result may come out as -0 rather than +0.
+// and x+0 and -0 give x and 0, so a -0 result may come out as +0 or the
+// reverse. Every other rule (a + -b as a - b, -1 * a as -a, - -a as a,
+// c ? a : a as a) is exact.
 
 #include "compiler/ir/expr_graph.h"
 
-namespace cdpm::codegen {
+namespace cdpm::symbolic {
 
 class Simplifier {
  public:
@@ -28,9 +34,11 @@ class Simplifier {
   ir::ExprId Div(ir::ExprId a, ir::ExprId b);
   ir::ExprId Neg(ir::ExprId a);
   ir::ExprId Select(ir::ExprId condition, ir::ExprId if_true, ir::ExprId if_false);
-  ir::ExprId Make(ir::Op op, ir::ExprId a, ir::ExprId b = ir::kNoExpr) { return graph_.Make(op, a, b); }
+  // Any operation, with the rules above for those that have them.
+  ir::ExprId Make(ir::Op op, ir::ExprId a, ir::ExprId b = ir::kNoExpr, ir::ExprId c = ir::kNoExpr);
 
   ir::ExprGraph& graph() { return graph_; }
+  const ir::ExprGraph& graph() const { return graph_; }
 
  private:
   bool IsValue(ir::ExprId id, double value) const {
@@ -40,4 +48,4 @@ class Simplifier {
   ir::ExprGraph& graph_;
 };
 
-}  // namespace cdpm::codegen
+}  // namespace cdpm::symbolic

@@ -8,7 +8,7 @@
 
 #include "compiler/ir/expr_graph.h"
 
-namespace cdpm::analysis {
+namespace cdpm::ir {
 
 // A visited set over ExprIds that is cleared in O(1) between walks, so that
 // many small walks over one large graph cost what they visit.
@@ -16,7 +16,7 @@ class ExprVisitedSet {
  public:
   void Reset(std::size_t graph_size);
   // True the first time `id` is seen since the last Reset.
-  bool Insert(ir::ExprId id);
+  bool Insert(ExprId id);
 
  private:
   std::vector<std::uint32_t> stamp_;
@@ -25,7 +25,7 @@ class ExprVisitedSet {
 
 // Every node reachable from `root`, in ascending id order. Hash-consing gives
 // operands smaller ids than their users, so this is an evaluation order.
-void ReachableNodes(const ir::ExprGraph& graph, ir::ExprId root, ExprVisitedSet& visited,
-                    std::vector<ir::ExprId>& out);
+void ReachableNodes(const ExprGraph& graph, ExprId root, ExprVisitedSet& visited,
+                    std::vector<ExprId>& out);
 
-}  // namespace cdpm::analysis
+}  // namespace cdpm::ir

@@ -1,0 +1,3 @@
+add_executable(symbolic_unit_tests symbolic_test.cpp)
+target_link_libraries(symbolic_unit_tests PRIVATE cdpm_options cdpm_symbolic GTest::gtest_main)
+gtest_discover_tests(symbolic_unit_tests TEST_PREFIX symbolic.)
