@@ -11,13 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "cdpm/typed_id.h"
 #include "compiler/diagnostics/source_manager.h"
 
 namespace cdpm::ast {
 
-using ExprId = std::uint32_t;
+using ExprId = TypedId<struct AstExprTag>;  // into Module::exprs
 using EquationId = std::uint32_t;
-inline constexpr ExprId kNoExpr = UINT32_MAX;
+inline constexpr ExprId kNoExpr{UINT32_MAX};
 
 enum class ExprKind : std::uint8_t {
   Number,     // number
@@ -211,7 +212,8 @@ struct Module {
   std::vector<Model> models;
   std::vector<Application> applications;
 
-  const Expr& expr(ExprId id) const { return exprs[id]; }
+  const Expr& expr(ExprId id) const { return exprs[id.value]; }
+  bool Has(ExprId id) const { return id.value < exprs.size(); }
   const Identifier& reduction_iterator(const Expr& reduction) const { return reduction_iterators[reduction.reduction]; }
   const Equation& equation(EquationId id) const { return equations[id]; }
 };

@@ -222,7 +222,7 @@ std::string ModuleBuilder::StringAt(const char* string_begin, SourceSpan* span) 
 
 ast::ExprId ModuleBuilder::AddExpr(ast::Expr expr) {
   module_.exprs.push_back(std::move(expr));
-  auto id = static_cast<ast::ExprId>(module_.exprs.size() - 1);
+  auto id = ast::ExprId(static_cast<std::uint32_t>(module_.exprs.size() - 1));
   operands_.push_back(id);
   return id;
 }
@@ -264,7 +264,7 @@ void ModuleBuilder::EndCall(const char* close) {
   call_marks_.pop_back();
   std::vector<ast::ExprId> arguments(operands_.begin() + static_cast<std::ptrdiff_t>(mark), operands_.end());
   operands_.resize(mark);
-  ast::Expr& callee = module_.exprs[operands_.back()];
+  ast::Expr& callee = module_.exprs[operands_.back().value];
   callee.kind = ast::ExprKind::Call;
   callee.operands = ast::Operands(arguments);
   callee.span.end = Offset(close) + 1;

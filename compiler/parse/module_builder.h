@@ -185,7 +185,7 @@ class ModuleBuilder {
 
   ast::ExprId AddExpr(ast::Expr expr);
   ast::ExprId PopOperand();
-  const SourceSpan& SpanOf(ast::ExprId id) const { return module_.exprs[id].span; }
+  const SourceSpan& SpanOf(ast::ExprId id) const { return module_.exprs[id.value].span; }
   std::vector<ast::EquationId>& CurrentEquationList();
   std::vector<ast::Setting>& CurrentSettings();
   ast::Declaration& CurrentDeclaration() { return module_.models.back().declarations.back(); }

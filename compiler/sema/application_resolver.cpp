@@ -70,7 +70,7 @@ class ApplicationResolver {
  private:
   // A number written as literals and arithmetic on them.
   std::optional<double> NumberOf(const ast::Setting& setting) {
-    if (setting.value >= module_.exprs.size()) return std::nullopt;
+    if (!module_.Has(setting.value)) return std::nullopt;
     const ast::Expr& expr = module_.expr(setting.value);
     if (expr.kind == ast::ExprKind::Name && expr.name != "pi") {
       diagnostics_.Emit(expr.span, DiagnosticId::SettingNeedsNumber, setting.name.text, expr.name);
@@ -107,7 +107,7 @@ class ApplicationResolver {
   // One of `words`, spelled exactly; a near miss gets a suggestion.
   std::optional<std::size_t> WordOf(const ast::Setting& setting, const std::vector<std::string>& words,
                                     DiagnosticId id) {
-    if (setting.value >= module_.exprs.size()) return std::nullopt;
+    if (!module_.Has(setting.value)) return std::nullopt;
     const ast::Expr& expr = module_.expr(setting.value);
     if (expr.kind == ast::ExprKind::Name) {
       for (std::size_t i = 0; i < words.size(); ++i) {
@@ -318,7 +318,7 @@ class ApplicationResolver {
     SeenSettings seen;
     for (const ast::Setting& setting : component.settings) {
       std::string_view index_text;
-      if (setting.index < module_.exprs.size()) index_text = diagnostics_.sources().Text(module_.expr(setting.index).span);
+      if (module_.Has(setting.index)) index_text = diagnostics_.sources().Text(module_.expr(setting.index).span);
       if (!seen.FirstTime(setting, diagnostics_, index_text)) continue;
       if (setting.name.text == "SolverType") {
         if (!NoIndex(setting)) continue;

@@ -80,7 +80,7 @@ bool WellFormed(const ast::Module& module, const ast::Expr& expr) {
   std::size_t expected = OperandCount(expr.kind);
   if (expected != SIZE_MAX && expr.operands.size() != expected) return false;
   for (ast::ExprId operand : expr.operands) {
-    if (operand >= module.exprs.size()) return false;
+    if (!module.Has(operand)) return false;
   }
   return true;
 }
@@ -92,7 +92,7 @@ ExprLowering::ExprLowering(ir::ExprGraph& graph, GlobalScope& globals, Diagnosti
     : graph_(graph), globals_(globals), diagnostics_(diagnostics), model_(model), node_budget_(node_budget) {}
 
 Value ExprLowering::Lower(const ast::Module& module, ast::ExprId expr, Context context) {
-  if (expr == ast::kNoExpr || expr >= module.exprs.size()) return Error();
+  if (expr == ast::kNoExpr || !module.Has(expr)) return Error();
   DepthScope depth(depth_);
   const ast::Expr& node = module.expr(expr);
   if (depth_ > kMaxNestingDepth) {
@@ -106,7 +106,7 @@ Value ExprLowering::Lower(const ast::Module& module, ast::ExprId expr, Context c
 
 Value ExprLowering::LowerNumber(const ast::Module& module, ast::ExprId expr, Context context) {
   Value value = Lower(module, expr, context);
-  if (!RequireNumber(value, expr < module.exprs.size() ? module.expr(expr).span : SourceSpan{})) return Error();
+  if (!RequireNumber(value, module.Has(expr) ? module.expr(expr).span : SourceSpan{})) return Error();
   return value;
 }
 

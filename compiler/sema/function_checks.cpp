@@ -25,7 +25,7 @@ std::vector<CallSite> CallsOf(const GlobalScope& globals, const FunctionEntry& e
   while (!pending.empty()) {
     ast::ExprId id = pending.back();
     pending.pop_back();
-    if (id == ast::kNoExpr || id >= module.exprs.size()) continue;
+    if (id == ast::kNoExpr || !module.Has(id)) continue;
     const ast::Expr& expr = module.expr(id);
     if (expr.kind == ast::ExprKind::Call) {
       if (const FunctionEntry* callee = globals.functions().Find(expr.name)) {
