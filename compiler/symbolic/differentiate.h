@@ -37,6 +37,10 @@ class Engine : public Simplifier {
   // conditions have no partial.
   std::vector<LeafPartial> LeafPartials(ir::ExprId root);
 
+  // Every node reachable from `root`, ascending (ir::ReachableNodes with the
+  // engine's visited set, which many small walks over one graph can share).
+  void Reachable(ir::ExprId root, std::vector<ir::ExprId>& out) { ir::ReachableNodes(graph(), root, visited_, out); }
+
   // `root` with each leaf for which `replacement` returns an id replaced by it.
   ir::ExprId Substitute(ir::ExprId root, const std::function<ir::ExprId(ir::ExprId leaf)>& replacement);
 

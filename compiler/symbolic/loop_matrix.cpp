@@ -13,12 +13,11 @@ std::vector<MatrixEntry> IdentityMinusJacobian(Engine& engine, std::span<const E
   std::vector<std::pair<ExprId, std::uint32_t>> column_of;
   for (std::uint32_t col = 0; col < members.size(); ++col) column_of.emplace_back(members[col], col);
   std::sort(column_of.begin(), column_of.end());
-  ir::ExprVisitedSet visited;
   std::vector<ExprId> reachable;
   std::vector<std::uint32_t> columns;
   std::vector<MatrixEntry> entries;
   for (std::uint32_t row = 0; row < rhs.size(); ++row) {
-    ir::ReachableNodes(engine.graph(), rhs[row], visited, reachable);
+    engine.Reachable(rhs[row], reachable);
     columns.assign(1, row);
     for (ExprId id : reachable) {
       auto found = std::lower_bound(column_of.begin(), column_of.end(), std::make_pair(id, std::uint32_t{0}));
