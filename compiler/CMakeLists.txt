@@ -1,6 +1,7 @@
 add_subdirectory(diagnostics)
 add_subdirectory(ast)
 add_subdirectory(ir)
+add_subdirectory(symbolic)
 add_subdirectory(parse)
 add_subdirectory(sema)
 add_subdirectory(analysis)
