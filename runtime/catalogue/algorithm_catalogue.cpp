@@ -24,31 +24,13 @@ bool SameNameIgnoringCase(std::string_view a, std::string_view b) {
 
 }  // namespace
 
-#define CDPM_ALGORITHM(id, name_text, library_text, kind_value, min_order_value, max_order_value, implicit_value,  \
-                       internal_state_value, dense_output_value, error_estimation_value, error_order_value,        \
-                       uses_jacobian_value, dense_matrices_value, sparse_value, properties_value, cpu_text,        \
-                       usage_text)                                                                                 \
+#define CDPM_ALGORITHM(id, name, library, kind, min_order, max_order, implicit, internal_state, dense_output,       \
+                       error_estimation, error_order, uses_jacobian, dense_matrices, sparse, properties, cpu, usage) \
   const AlgorithmInfo& id##Info() {                                                                                \
-    static const AlgorithmInfo info = [] {                                                                         \
-      AlgorithmInfo made;                                                                                          \
-      made.name = name_text;                                                                                       \
-      made.library = library_text;                                                                                 \
-      made.kind = AlgorithmKind::kind_value;                                                                       \
-      made.min_order = min_order_value;                                                                            \
-      made.max_order = max_order_value;                                                                            \
-      made.implicit = implicit_value;                                                                              \
-      made.internal_state = internal_state_value;                                                                  \
-      made.dense_output = dense_output_value;                                                                      \
-      made.error_estimation = error_estimation_value;                                                              \
-      made.error_estimate_order = error_order_value;                                                               \
-      made.uses_jacobian = uses_jacobian_value;                                                                    \
-      made.dense_matrices = dense_matrices_value;                                                                  \
-      made.sparse_linear_solver = sparse_value;                                                                    \
-      made.cpu_usage = cpu_text;                                                                                   \
-      made.usage = usage_text;                                                                                     \
-      made.properties = properties_value;                                                                          \
-      return made;                                                                                                 \
-    }();                                                                                                           \
+    static const AlgorithmInfo info{name,         library,          AlgorithmKind::kind, min_order,     max_order,   \
+                                    implicit,     internal_state,   dense_output,        error_estimation,           \
+                                    error_order,  uses_jacobian,    dense_matrices,      sparse,        cpu,         \
+                                    usage,        properties};                                                    \
     return info;                                                                                                   \
   }
 #include "runtime/catalogue/algorithms.def"
