@@ -4,7 +4,8 @@ benchmark, the ratio of the new build's time to the old one's.
 
 The two builds take turns (old, new, old, new, ...), so a change in the
 machine's load affects both alike; each time is the median over the rounds.
-A ratio above 1 means the new build is slower.
+A ratio above 1 means the new build is slower. Times are CPU times, except
+for benchmarks that time themselves (manual_time), whose wall time is used.
 
 usage: bench/compare_builds.py OLD_DIR NEW_DIR [--rounds N] [--filter REGEX]
 OLD_DIR and NEW_DIR each hold the benchmark executables (a build's bench/*/
@@ -46,7 +47,11 @@ def run(executable, case_filter):
     times = {}
     for entry in json.loads(result.stdout)["benchmarks"]:
         if entry.get("run_type", "iteration") == "iteration":
-            times[entry["name"]] = entry["real_time"] * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[entry["time_unit"]]
+            # CPU time, which other work on the machine disturbs less; a
+            # benchmark that times itself (manual_time, the compiles on
+            # several threads) reports wall time in real_time.
+            clock = "real_time" if "manual_time" in entry["name"] else "cpu_time"
+            times[entry["name"]] = entry[clock] * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[entry["time_unit"]]
     return times
 
 
