@@ -34,48 +34,41 @@ CLEAN = {
 
 
 class CheckLayersTest(unittest.TestCase):
+    def assert_refused(self, added, *expected):
+        """The clean tree with `added` files fails, and its report holds every `expected` text."""
+        status, errors = run_on({**CLEAN, **added})
+        self.assertEqual(status, 1, errors)
+        for text in expected:
+            self.assertIn(text, errors)
+
     def test_a_tree_whose_includes_point_down_passes(self):
         status, errors = run_on(CLEAN)
         self.assertEqual(status, 0, errors)
 
     def test_an_include_back_up_the_pipeline_fails_at_its_line(self):
-        tree = dict(CLEAN)
-        tree["compiler/analysis/analyse.cpp"] += '#include "compiler/codegen/plan.h"\n'
-        tree["compiler/codegen/plan.h"] = "#pragma once\n"
-        status, errors = run_on(tree)
-        self.assertEqual(status, 1)
-        self.assertIn("compiler/analysis/analyse.cpp:3: error: includes 'compiler/codegen/plan.h'", errors)
-        self.assertIn("must not include compiler/codegen", errors)
+        self.assert_refused(
+            {"compiler/analysis/analyse.cpp": CLEAN["compiler/analysis/analyse.cpp"] + '#include "compiler/codegen/plan.h"\n',
+             "compiler/codegen/plan.h": "#pragma once\n"},
+            "compiler/analysis/analyse.cpp:3: error: includes 'compiler/codegen/plan.h'",
+            "must not include compiler/codegen")
 
     def test_the_runtime_including_the_compiler_fails(self):
-        tree = dict(CLEAN)
-        tree["runtime/output/csv.cpp"] = '#include "compiler/ir/expr_graph.h"\n'
-        status, errors = run_on(tree)
-        self.assertEqual(status, 1)
-        self.assertIn("runtime/output/csv.cpp:1: error", errors)
-        self.assertIn("never includes the compiler", errors)
+        self.assert_refused({"runtime/output/csv.cpp": '#include "compiler/ir/expr_graph.h"\n'},
+                            "runtime/output/csv.cpp:1: error", "never includes the compiler")
 
     def test_a_cycle_between_subfolders_of_one_stage_fails(self):
-        tree = dict(CLEAN)
-        tree["compiler/diagnostics/engine.h"] = '#include "compiler/diagnostics/kinds/parse.h"\n'
-        tree["compiler/diagnostics/kinds/parse.h"] = '#include "compiler/diagnostics/engine.h"\n'
-        status, errors = run_on(tree)
-        self.assertEqual(status, 1)
-        self.assertIn("cycle: compiler/diagnostics -> compiler/diagnostics/kinds -> compiler/diagnostics", errors)
+        self.assert_refused(
+            {"compiler/diagnostics/engine.h": '#include "compiler/diagnostics/kinds/parse.h"\n',
+             "compiler/diagnostics/kinds/parse.h": '#include "compiler/diagnostics/engine.h"\n'},
+            "cycle: compiler/diagnostics -> compiler/diagnostics/kinds -> compiler/diagnostics")
 
     def test_a_folder_outside_every_layer_fails(self):
-        tree = dict(CLEAN)
-        tree["compiler/events/zero_crossing.cpp"] = "int x;\n"
-        status, errors = run_on(tree)
-        self.assertEqual(status, 1)
-        self.assertIn("compiler/events/zero_crossing.cpp: error: this folder belongs to no layer", errors)
+        self.assert_refused({"compiler/events/zero_crossing.cpp": "int x;\n"},
+                            "compiler/events/zero_crossing.cpp: error: this folder belongs to no layer")
 
     def test_public_headers_include_nothing_of_the_tree(self):
-        tree = dict(CLEAN)
-        tree["include/cdpm/check.h"] = '#include "runtime/model/compiled_model.h"\n'
-        status, errors = run_on(tree)
-        self.assertEqual(status, 1)
-        self.assertIn("include/cdpm/check.h:1: error", errors)
+        self.assert_refused({"include/cdpm/check.h": '#include "runtime/model/compiled_model.h"\n'},
+                            "include/cdpm/check.h:1: error")
 
 
 if __name__ == "__main__":
