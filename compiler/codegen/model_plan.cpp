@@ -189,11 +189,15 @@ void Planner::DescribeInterface() {
 
   // Columns: states, then algebraics, then outputs, each in declaration order.
   using Column = runtime::ResultColumn;
-  for (std::size_t j = 0; j < model_.states.size(); ++j)
+  for (std::size_t j = 0; j < model_.states.size(); ++j) {
+    if (!model_.states[j].in_results) continue;
     shell.columns.push_back({Column::Source::Unknown, static_cast<std::uint32_t>(unknown_of_state_[j]), model_.states[j].name});
-  for (std::size_t a = 0; a < model_.algebraics.size(); ++a)
+  }
+  for (std::size_t a = 0; a < model_.algebraics.size(); ++a) {
+    if (!model_.algebraics[a].in_results) continue;
     shell.columns.push_back(
         {Column::Source::Unknown, static_cast<std::uint32_t>(unknown_of_algebraic_[a]), model_.algebraics[a].name});
+  }
   for (std::size_t o = 0; o < shell.output_names.size(); ++o)
     shell.columns.push_back({Column::Source::Output, static_cast<std::uint32_t>(o), shell.output_names[o]});
 }

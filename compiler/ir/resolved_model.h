@@ -28,6 +28,9 @@ struct Variable {
   std::string description;
   std::string array_name;   // "T" for "T[3]", empty for a scalar
   std::int64_t element = -1;  // 3 for "T[3]"
+  // False for unknowns the compiler introduces (index reduction's dummy
+  // derivatives): they are solved for but are not columns of the results.
+  bool in_results = true;
 };
 
 enum class EquationForm : std::uint8_t {
