@@ -45,6 +45,30 @@ struct ResultColumn {
   std::string name;
 };
 
+// A set of states the runtime chooses while the model runs (dynamic state
+// selection after index reduction, docs/language.md "Index"). n candidates
+// c_j are tied by m constraint rows with Jacobian G (m x n, row-major) with
+// respect to their derivatives; k = n - m of them are the states. The model
+// integrates k states s_i = sum_j A_ij c_j, with A (k x n, row-major) held in
+// inputs; a valid choice makes each row of A a distinct unit vector e_j and
+// leaves the other m columns of G (the dummies) nonsingular. Every position
+// below is into the instance's y, u or out; `out` is filled by each Rhs,
+// Residual or UpdateOutputs call.
+struct StateSet {
+  std::vector<std::string> candidate_names;  // "x", "y"
+  std::vector<std::string> constraint_names;  // the m rows: "lam.residual", "d/dt lam.residual"
+  std::size_t constraint_count = 0;            // m
+  std::vector<std::uint32_t> state_unknowns;   // y positions of s_1..s_k
+  std::vector<std::uint32_t> value_outputs;       // out positions of c_j's values (n)
+  std::vector<std::uint32_t> derivative_outputs;  // out positions of c_j's time derivatives (n)
+  std::vector<std::uint32_t> jacobian_outputs;    // out positions of G, row-major (m x n)
+  std::vector<std::uint32_t> selection_inputs;    // u positions of A, row-major (k x n)
+  // Higher is a better dummy: prefer it as a dummy where pivots are comparable.
+  std::vector<int> dummy_preference;  // n
+  std::size_t state_count() const { return state_unknowns.size(); }
+  std::size_t candidate_count() const { return candidate_names.size(); }
+};
+
 struct CompiledModel {
   std::string name;
   bool dae = false;  // true: dae_residual is the model; false: ode_rhs is
@@ -71,6 +95,7 @@ struct CompiledModel {
   OdeSparseJacobianFn ode_sparse_jacobian = nullptr;
   DaeSparseJacobianFn dae_sparse_jacobian = nullptr;
   SparsityPattern jacobian_pattern;
+  std::vector<StateSet> state_sets;  // empty unless index reduction needed a run-time state choice
 
   std::shared_ptr<const void> code_owner;  // keeps generated code alive as long as the model
 };
