@@ -2,12 +2,16 @@ add_library(cdpm_analysis
   analyse.cpp
   dae_check.cpp
   dependency_graph.cpp
+  dummy_derivatives.cpp
   explain_loops.cpp
+  incidence.cpp
+  index_reduction.cpp
   linearity.cpp
   loop_plan.cpp
   loop_report.cpp
   matching.cpp
   node_names.cpp
+  pantelides.cpp
   residual_form.cpp
   strongly_connected.cpp
   structure.cpp)

@@ -1,6 +1,7 @@
 #include "compiler/analysis/analyse.h"
 
 #include "compiler/analysis/dae_check.h"
+#include "compiler/analysis/index_reduction.h"
 #include "compiler/analysis/loop_plan.h"
 #include "compiler/analysis/loop_report.h"
 #include "compiler/analysis/node_names.h"
@@ -38,9 +39,51 @@ struct Examined {
   ModelStructure structure;
   std::optional<ResidualSystem> residual_system;  // a DAE's, built on the working copy
   int structural_index = 0;
+  std::optional<IndexReport> index_report;  // when the DAE was reduced to index 1
 };
 
-// A DAE's residual system is built on `working`, which grows; other models are only read.
+std::string Times(std::uint32_t times) { return times == 1 ? "once" : std::to_string(times) + " times"; }
+
+std::string NameList(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    if (k == kShownListItems) return text + ", ... (" + std::to_string(names.size()) + " in all)";
+    text += (k == 0 ? "'" : ", '") + names[k] + "'";
+  }
+  return text;
+}
+
+void ReportReduction(const ir::ResolvedModel& model, const IndexReport& report, DiagnosticEngine& diagnostics) {
+  DiagnosticBuilder note = diagnostics.Emit(model.span, DiagnosticId::IndexReduced, model.name, report.index);
+  for (std::size_t k = 0; k < report.differentiated.size(); ++k) {
+    const DifferentiatedEquation& differentiated = report.differentiated[k];
+    const ir::Equation& equation = model.equations[differentiated.equation];
+    note.Note(equation.span, DiagnosticId::EquationDifferentiated,
+              EquationText(diagnostics.sources(), equation.span), Times(differentiated.times));
+  }
+  if (!report.dummies.empty()) note.Note(SourceSpan{}, DiagnosticId::DummyDerivatives, NameList(report.dummies));
+  if (!report.fixed_states.empty()) note.Note(SourceSpan{}, DiagnosticId::FixedStates, NameList(report.fixed_states));
+  for (const StateChoice& choice : report.choices) {
+    note.Note(SourceSpan{}, DiagnosticId::StatesChosenWhileRunning, choice.states, NameList(choice.candidates),
+              choice.states == 1 ? "is the state, chosen" : "are the states, chosen", NameList(choice.constraints));
+  }
+}
+
+// A DAE of index above 1 is replaced by its index-1 reduction.
+void ReduceIfNeeded(ir::ResolvedModel& working, Examined& examined, DiagnosticEngine& diagnostics) {
+  std::optional<IndexReduction> reduction = ReduceIndex(working, *examined.residual_system, diagnostics);
+  if (!reduction) return;
+  ReportReduction(working, reduction->report, diagnostics);
+  working = std::move(reduction->model);
+  examined.residual_system = BuildResidualSystem(working);
+  int reduced = CheckDaeStructure(working, *examined.residual_system, diagnostics, true);
+  if (reduced < 0) return;
+  examined.structural_index = reduction->report.index;
+  examined.index_report = std::move(reduction->report);
+}
+
+// A DAE's residual system is built on `working`, which grows (and is replaced
+// by its reduction when its index is above 1); other models are only read.
 Examined Examine(ir::ResolvedModel& working, DiagnosticEngine& diagnostics) {
   Examined examined;
   examined.structure = AnalyseStructure(working);
@@ -51,7 +94,8 @@ Examined Examine(ir::ResolvedModel& working, DiagnosticEngine& diagnostics) {
     return examined;
   }
   examined.residual_system = BuildResidualSystem(working);
-  examined.structural_index = CheckDaeStructure(working, *examined.residual_system, diagnostics);
+  examined.structural_index = CheckDaeStructure(working, *examined.residual_system, diagnostics, false);
+  if (examined.structural_index == kIndexAboveOne) ReduceIfNeeded(working, examined, diagnostics);
   return examined;
 }
 
@@ -146,6 +190,7 @@ CheckResult Check(const ir::ResolvedModel& model, DiagnosticEngine& diagnostics)
     Examined examined = Examine(working, diagnostics);
     result.model_class = examined.structure.model_class;
     result.structural_index = examined.structural_index;
+    result.index_report = std::move(examined.index_report);
     return result;
   }
   ModelStructure structure = AnalyseStructure(model);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "compiler/analysis/analysed_model.h"
+#include "compiler/analysis/index_reduction.h"
 #include "compiler/diagnostics/diagnostics.h"
 
 namespace cdpm::analysis {
@@ -17,8 +18,9 @@ namespace cdpm::analysis {
 struct CheckResult {
   ModelClass model_class = ModelClass::Ode;
   std::vector<AlgebraicLoop> loops;  // ODE-form loops; empty for a DAE
-  // 0 or 1, or negative after a structural error was reported.
+  // 0 or 1, the index before reduction, or negative after a structural error was reported.
   int structural_index = 0;
+  std::optional<IndexReport> index_report;  // a DAE of index above 1, reduced
   bool ok() const { return structural_index >= 0; }
 };
 

@@ -94,7 +94,8 @@ struct AnalysedModel {
   std::vector<AlgebraicLoop> loops;  // ODE-form loops, as reported; empty for a DAE
   ir::SolverType solver_type = ir::SolverType::Auto;
   EvaluationForm form = EvaluationForm::Ode;
-  // 0: an ODE or implicit ODE; 1: index-1 DAE. Higher indices are rejected.
+  // 0: an ODE or implicit ODE; 1: index-1 DAE; above 1: the index of a DAE
+  // `model` holds the index-1 reduction of.
   int structural_index = 0;
 
   // Ode form: every `.ddt` and defined node, in evaluation order.

@@ -3,78 +3,13 @@
 #include <algorithm>
 #include <string>
 
-#include "compiler/ir/expression_walk.h"
+#include "compiler/analysis/incidence.h"
 #include "compiler/analysis/matching.h"
 
 namespace cdpm::analysis {
 namespace {
 
 constexpr std::size_t kShownNotes = 5;
-
-// What a residual depends on: unknown `unknown`, through its derivative or
-// algebraic value (`leading`), or only through a state's value.
-struct Occurrence {
-  std::uint32_t unknown;
-  bool leading;
-};
-
-// The unknowns each residual involves, with defined values that are computed
-// explicitly replaced by what they involve.
-class IncidenceBuilder {
- public:
-  IncidenceBuilder(const ir::ResolvedModel& model, const ResidualSystem& system)
-      : model_(model), system_(system), seen_(system.unknowns.size(), 0), leading_(system.unknowns.size(), false),
-        of_defined_(model.defined.size()) {
-    for (const EvaluationBlock& block : system.explicit_blocks) {
-      of_defined_[block.members[0].index] = Collect(block.rhs[0]);
-    }
-  }
-
-  std::vector<Occurrence> Collect(ir::ExprId root) {
-    ++epoch_;
-    std::vector<std::uint32_t> found;
-    auto add = [&](std::uint32_t unknown, bool leading) {
-      if (seen_[unknown] != epoch_) seen_[unknown] = epoch_, leading_[unknown] = false, found.push_back(unknown);
-      leading_[unknown] = leading_[unknown] || leading;
-    };
-    ir::ReachableNodes(model_.graph, root, visited_, reachable_);
-    std::uint32_t algebraic_base = static_cast<std::uint32_t>(model_.states.size());
-    for (ir::ExprId id : reachable_) {
-      const ir::Node& node = model_.graph.node(id);
-      switch (node.op) {
-        case ir::Op::Derivative: add(node.index, true); break;
-        case ir::Op::State: add(node.index, false); break;
-        case ir::Op::Algebraic: add(algebraic_base + node.index, true); break;
-        case ir::Op::Defined: {
-          std::uint32_t promoted = system_.unknown_of_defined[node.index];
-          if (promoted != UINT32_MAX) {
-            add(promoted, true);
-          } else {
-            for (Occurrence occurrence : of_defined_[node.index]) add(occurrence.unknown, occurrence.leading);
-          }
-          break;
-        }
-        case ir::Op::Constant: case ir::Op::Time: case ir::Op::Parameter: case ir::Op::Input: break;
-#include "compiler/ir/operation_cases.inc"
-          break;
-      }
-    }
-    std::sort(found.begin(), found.end());
-    std::vector<Occurrence> occurrences;
-    for (std::uint32_t unknown : found) occurrences.push_back({unknown, leading_[unknown]});
-    return occurrences;
-  }
-
- private:
-  const ir::ResolvedModel& model_;
-  const ResidualSystem& system_;
-  std::vector<std::uint32_t> seen_;
-  std::vector<bool> leading_;
-  std::uint32_t epoch_ = 0;
-  std::vector<std::vector<Occurrence>> of_defined_;
-  ir::ExprVisitedSet visited_;
-  std::vector<ir::ExprId> reachable_;
-};
 
 BipartiteGraph MakeBipartite(const std::vector<std::vector<Occurrence>>& incidence, std::size_t unknowns,
                              bool leading_only) {
@@ -217,7 +152,8 @@ class StructureReporter {
 
 }  // namespace
 
-int CheckDaeStructure(const ir::ResolvedModel& model, const ResidualSystem& system, DiagnosticEngine& diagnostics) {
+int CheckDaeStructure(const ir::ResolvedModel& model, const ResidualSystem& system, DiagnosticEngine& diagnostics,
+                      bool report_index_above_one) {
   IncidenceBuilder builder(model, system);
   std::vector<std::vector<Occurrence>> incidence;
   std::vector<std::uint32_t> equation_rows;  // residual positions that have an equation
@@ -245,7 +181,7 @@ int CheckDaeStructure(const ir::ResolvedModel& model, const ResidualSystem& syst
       reporter.ReportSingular(parts, diagnostics);
       return kStructurallySingular;
     }
-    reporter.ReportIndexAboveOne(parts, diagnostics);
+    if (report_index_above_one) reporter.ReportIndexAboveOne(parts, diagnostics);
     return kIndexAboveOne;
   }
   bool has_algebraic = std::any_of(system.unknowns.begin(), system.unknowns.end(),

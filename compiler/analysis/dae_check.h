@@ -14,6 +14,9 @@ inline constexpr int kStructurallySingular = -2;
 
 // 0 for an implicit ODE, 1 for an index-1 DAE; kIndexAboveOne or
 // kStructurallySingular after reporting the error.
-int CheckDaeStructure(const ir::ResolvedModel& model, const ResidualSystem& system, DiagnosticEngine& diagnostics);
+// With `report_index_above_one` false, an index above 1 is returned without an
+// error, for index reduction to take over.
+int CheckDaeStructure(const ir::ResolvedModel& model, const ResidualSystem& system, DiagnosticEngine& diagnostics,
+                      bool report_index_above_one);
 
 }  // namespace cdpm::analysis

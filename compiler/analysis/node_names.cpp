@@ -82,4 +82,15 @@ std::string CycleText(const ir::ResolvedModel& model, const std::vector<NodeRef>
   return text;
 }
 
+std::string EquationText(const SourceManager& sources, SourceSpan span) {
+  std::string text;
+  for (char c : sources.Text(span)) {
+    bool space = c == ' ' || c == '\n' || c == '\t' || c == '\r';
+    if (space && (text.empty() || text.back() == ' ')) continue;
+    text += space ? ' ' : c;
+  }
+  while (!text.empty() && (text.back() == ' ' || text.back() == ';')) text.pop_back();
+  return text;
+}
+
 }  // namespace cdpm::analysis

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "compiler/analysis/analysed_model.h"
+#include "compiler/diagnostics/source_manager.h"
 
 namespace cdpm::analysis {
 
@@ -26,5 +27,9 @@ std::string CompactList(const ir::ResolvedModel& model, const std::vector<NodeRe
 // A cycle written `a -> b -> a`; a run of four or more consecutive elements
 // of one array stepping by one is shortened to `x[0].ddt -> x[1].ddt -> ... -> x[9].ddt`.
 std::string CycleText(const ir::ResolvedModel& model, const std::vector<NodeRef>& cycle);
+
+// An equation's source on one line: runs of white space become one space,
+// and the closing ';' is dropped ("lam.residual = x^2 + y^2 - L^2").
+std::string EquationText(const SourceManager& sources, SourceSpan span);
 
 }  // namespace cdpm::analysis

@@ -99,6 +99,7 @@ class Planner {
   std::size_t n() const { return plan_.shell.unknown_count; }
 
   void DescribeInterface();
+  void DescribeStateSets();  // index reduction's run-time state choices
   void LayOutStorage();
   void PlanOdeRhs();
   void PlanOdeJacobian();
@@ -198,8 +199,35 @@ void Planner::DescribeInterface() {
     shell.columns.push_back(
         {Column::Source::Unknown, static_cast<std::uint32_t>(unknown_of_algebraic_[a]), model_.algebraics[a].name});
   }
-  for (std::size_t o = 0; o < shell.output_names.size(); ++o)
-    shell.columns.push_back({Column::Source::Output, static_cast<std::uint32_t>(o), shell.output_names[o]});
+  for (std::size_t k = 0; k < model_.defined.size(); ++k) {
+    if (output_of_defined_[k] == kNotAnUnknown || !model_.defined[k].in_results) continue;
+    shell.columns.push_back({Column::Source::Output, static_cast<std::uint32_t>(output_of_defined_[k]), model_.defined[k].name});
+  }
+  DescribeStateSets();
+}
+
+void Planner::DescribeStateSets() {
+  auto positions = [](const std::vector<std::uint32_t>& indices, const std::vector<std::int64_t>& position_of) {
+    std::vector<std::uint32_t> out;
+    for (std::uint32_t index : indices) {
+      CDPM_CHECK(position_of.at(index) != kNotAnUnknown, "a state set's states are unknowns and its values outputs");
+      out.push_back(static_cast<std::uint32_t>(position_of[index]));
+    }
+    return out;
+  };
+  for (const ir::StateSetInfo& set : model_.state_sets) {
+    runtime::StateSet described;
+    described.candidate_names = set.candidate_names;
+    described.constraint_names = set.constraint_names;
+    described.constraint_count = set.constraint_count;
+    described.state_unknowns = positions(set.states, unknown_of_state_);
+    described.value_outputs = positions(set.value_outputs, output_of_defined_);
+    described.derivative_outputs = positions(set.derivative_outputs, output_of_defined_);
+    described.jacobian_outputs = positions(set.jacobian_outputs, output_of_defined_);
+    described.selection_inputs = set.selection_inputs;
+    described.dummy_preference = set.dummy_preference;
+    plan_.shell.state_sets.push_back(std::move(described));
+  }
 }
 
 void Planner::LayOutStorage() {

@@ -41,6 +41,7 @@ struct CheckOptions {
   std::string app;    // --app: report on this application and its components' models
   bool json = false;
   bool explain_loops = false;  // print each loop's members and incidence after its model's line
+  bool explain_index = false;  // print each reduced DAE's matching and Pantelides steps after its model's line
 };
 
 // Larger files are refused before they are read: source offsets are 32-bit,
@@ -117,7 +118,38 @@ nlohmann::json LoopsJson(const ir::ResolvedModel& model, const std::vector<analy
   return json;
 }
 
-nlohmann::json ModelJson(const ir::ResolvedModel& model, const analysis::CheckResult& checked) {
+// "pendulum.cdpm:8:5"
+std::string LocationText(const SourceManager& sources, SourceSpan span) {
+  if (!span.valid()) return "";
+  LineColumn at = sources.ResolveBegin(span);
+  return fmt::format("{}:{}:{}", sources.file(span.file).path, at.line, at.column);
+}
+
+// The index, the differentiated equations with their counts, and the state selection.
+nlohmann::json IndexJson(const ir::ResolvedModel& model, const analysis::CheckResult& checked,
+                         const SourceManager& sources) {
+  if (!checked.index_report) return {{"index", checked.structural_index < 0 ? nlohmann::json() : nlohmann::json(checked.structural_index)}};
+  const analysis::IndexReport& report = *checked.index_report;
+  nlohmann::json differentiated = nlohmann::json::array();
+  for (const analysis::DifferentiatedEquation& entry : report.differentiated) {
+    const ir::Equation& equation = model.equations.at(entry.equation);
+    differentiated.push_back({{"equation", analysis::EquationText(sources, equation.span)},
+                              {"location", LocationText(sources, equation.span)},
+                              {"times", entry.times}});
+  }
+  nlohmann::json choices = nlohmann::json::array();
+  for (const analysis::StateChoice& choice : report.choices) {
+    choices.push_back({{"candidates", choice.candidates}, {"states", choice.states}, {"constraints", choice.constraints}});
+  }
+  return {{"index", report.index},
+          {"differentiated", differentiated},
+          {"dummy_derivatives", report.dummies},
+          {"fixed_states", report.fixed_states},
+          {"state_sets", choices}};
+}
+
+nlohmann::json ModelJson(const ir::ResolvedModel& model, const analysis::CheckResult& checked,
+                         const SourceManager& sources) {
   std::vector<std::string> outputs;
   for (const ir::Variable& variable : model.defined) {
     if (variable.kind == ir::VarKind::Output) outputs.push_back(variable.name);
@@ -130,17 +162,22 @@ nlohmann::json ModelJson(const ir::ResolvedModel& model, const analysis::CheckRe
           {"algebraics", NamesOf(model.algebraics)},
           {"outputs", outputs},
           {"loops", LoopsJson(model, checked.loops)},
+          {"index_reduction", IndexJson(model, checked, sources)},
           {"units", UnitsOf(model)}};
 }
 
 void SummarizeModel(const CheckOptions& options, const ir::ResolvedModel& model, DiagnosticEngine& diagnostics,
                     CheckResult& result) {
   analysis::CheckResult checked = analysis::Check(model, diagnostics);
+  const std::string index = checked.index_report ? " of index " + std::to_string(checked.index_report->index) +
+                                                     " (reduced to index 1)"
+                                               : "";
   result.summaries.push_back("model " + model.name + ": " + std::string(analysis::ModelClassName(checked.model_class)) +
-                             ", " + Counted(model.states.size(), "state") + ", " +
+                             index + ", " + Counted(model.states.size(), "state") + ", " +
                              Counted(model.algebraics.size(), "algebraic") + ", " + LoopSummary(model, checked.loops));
   if (options.explain_loops) result.summaries.push_back(analysis::ExplainLoops(model, checked.loops));
-  result.models.push_back(ModelJson(model, checked));
+  if (options.explain_index && checked.index_report) result.summaries.push_back(checked.index_report->explanation);
+  result.models.push_back(ModelJson(model, checked, diagnostics.sources()));
 }
 
 // The name of a signal's end, "pend.theta".
@@ -335,6 +372,9 @@ void InstallCheck(CLI::App& app, int& exit_code) {
   command->add_flag("--json", options->json, "print one JSON object with the models and diagnostics");
   command->add_flag("--explain-loops", options->explain_loops,
                     "explain each algebraic loop: its members, a cycle, and which equation reads which member");
+  command->add_flag("--explain-index", options->explain_index,
+                    "explain each DAE of index above 1: the equations Pantelides' algorithm differentiates, the "
+                    "matching, and the dummy derivatives and states chosen");
   command->callback([options, &exit_code] { exit_code = RunCheck(*options); });
 }
 

@@ -48,6 +48,20 @@ struct Equation {
   SourceSpan target_span;  // its left-hand side
 };
 
+// A choice of states index reduction leaves to the run (runtime::StateSet):
+// k = candidates - constraint_count states s_i = sum_j A_ij c_j are
+// integrated, with A held in inputs, and the outputs give the candidates'
+// values, their derivatives and the constraint Jacobian G (row-major).
+struct StateSetInfo {
+  std::vector<std::string> candidate_names;
+  std::vector<std::string> constraint_names;
+  std::uint32_t constraint_count = 0;
+  std::vector<std::uint32_t> states;  // into states
+  std::vector<std::uint32_t> value_outputs, derivative_outputs, jacobian_outputs;  // into defined
+  std::vector<std::uint32_t> selection_inputs;  // into inputs, row-major k x n
+  std::vector<int> dummy_preference;            // higher: rather a dummy
+};
+
 struct ResolvedModel {
   std::string name;
   std::string description;
@@ -61,6 +75,7 @@ struct ResolvedModel {
   std::vector<Variable> defined;     // Op::Defined: outputs and vars in declaration order
   std::vector<std::uint32_t> parameter_order;  // parameters in the order their defaults evaluate
   std::vector<Equation> equations;
+  std::vector<StateSetInfo> state_sets;  // index reduction's run-time state choices
 };
 
 enum class SolverType : std::uint8_t { Auto, Ode, Dae };
