@@ -519,7 +519,7 @@ class Reducer {
       text += "    " + equations(group.equations) + " determine " + std::to_string(group.equations.size()) + " of " +
               variables(group.candidates) + "; which ones depends on the solution, so " +
               std::to_string(group.state_count()) + " of " + variables(integrals) +
-              (group.state_count() == 1 ? " is" : " are") + " chosen as states while the model runs\n";
+              (group.state_count() == 1 ? " is chosen as the state" : " are chosen as the states") + " while the model runs\n";
     }
     std::string fixed;
     for (const ir::Variable& state : reduction_.model.states) {

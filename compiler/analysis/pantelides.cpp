@@ -135,6 +135,10 @@ PantelidesResult RunPantelides(DerivativeGraph& graph, std::size_t max_different
       result.steps.push_back(std::move(step));
     }
   }
+  // Variables that gained a derivative keep their old, superseded match.
+  for (std::uint32_t v = 0; v < graph.variable_count(); ++v) {
+    if (!graph.highest(v)) result.equation_of_variable[v] = kNoDerivative;
+  }
   result.converged = true;
   return result;
 }

@@ -89,7 +89,7 @@ TEST(Dae, AnUnknownWithoutAnEquationIsUnderDetermined) {
             "model 'Missing' is structurally singular: 1 unknown appears in no equation");
 }
 
-TEST(Dae, CartesianPendulumHasIndexAboveOne) {
+TEST(Dae, CartesianPendulumIsReducedToIndexOne) {
   // The classic index-3 DAE: the length constraint involves positions only.
   ModelBuilder b("CartesianPendulum");
   std::uint32_t px = b.State("px"), py = b.State("py"), vx = b.State("vx"), vy = b.State("vy");
@@ -101,16 +101,25 @@ TEST(Dae, CartesianPendulumHasIndexAboveOne) {
   b.AlgebraicResidual(lam, b(Op::Sub, b(Op::Add, b(Op::Mul, b.x(px), b.x(px)), b(Op::Mul, b.x(py), b.x(py))),
                              b.c(1)));  // line 6
   auto run = AnalyseModel(b, ir::SolverType::Dae);
-  EXPECT_FALSE(run->analysed);
-  ASSERT_EQ(run->diagnostics.diagnostics().size(), 1u);
-  const Diagnostic& error = run->diagnostics.diagnostics()[0];
-  EXPECT_EQ(error.message, "DAE model 'CartesianPendulum' has structural index greater than 1, but IDA needs index 1");
-  ASSERT_EQ(error.notes.size(), 2u);
-  EXPECT_EQ(error.notes[0].message,
-            "equation 'lam.residual' involves no derivative or algebraic left for it to determine (only 'px', 'py'), "
-            "so it is a constraint on the states");
-  EXPECT_EQ(LineOf(run->sources, error.notes[0].span), 6u);
-  EXPECT_THAT(error.notes[1].message, ::testing::HasSubstr("time derivative"));
+  ASSERT_TRUE(run->analysed);
+  const AnalysedModel& analysed = *run->analysed;
+  EXPECT_EQ(analysed.structural_index, 3);
+  // Positions and velocities each leave one state to the run: two state sets.
+  ASSERT_EQ(analysed.model.state_sets.size(), 2u);
+  EXPECT_EQ(analysed.model.state_sets[0].states.size(), 1u);
+  EXPECT_EQ(analysed.model.state_sets[1].states.size(), 1u);
+  EXPECT_EQ(analysed.model.state_sets[1].candidate_names, (std::vector<std::string>{"px", "py"}));
+  // The set states are the only states; the model's own unknowns stay columns of the results.
+  ASSERT_EQ(analysed.model.states.size(), 2u);
+  EXPECT_FALSE(analysed.model.states[0].in_results);
+  std::vector<std::string> shown;
+  for (const ir::Variable& algebraic : analysed.model.algebraics) {
+    if (algebraic.in_results) shown.push_back(algebraic.name);
+  }
+  EXPECT_EQ(shown, (std::vector<std::string>{"px", "py", "vx", "vy", "lam"}));
+  // 5 model equations, 4 derivatives of them (px.ddt, py.ddt once, the constraint twice), 4 of the sets.
+  EXPECT_EQ(analysed.residuals.size(), 13u);
+  EXPECT_EQ(analysed.unknowns.size(), 13u);
 }
 
 TEST(Dae, SolverTypeOdeOnADaeIsAnError) {
