@@ -360,7 +360,11 @@ class Reducer {
     for (std::uint32_t c : set.candidates) {
       std::uint32_t integral = graph_.integral_of_variable[c];
       info.candidate_names.push_back(VariableName(integral));
-      info.dummy_preference.push_back(static_cast<int>(graph_.order_of_variable[c]));
+      // Rather dummies: higher derivatives, then unknowns the user gave no start value,
+      // so that the states the run starts from are the values the user gave.
+      bool given = graph_.order_of_variable[integral] == 0 &&
+                   UnknownVariable(working_, system_.unknowns[graph_.unknown_of_variable[integral]]).start != ir::kNoExpr;
+      info.dummy_preference.push_back(static_cast<int>(2 * graph_.order_of_variable[c]) + (given ? 0 : 1));
       values.push_back(ReducedLeaf(graph, integral));
       derivatives.push_back(ReducedLeaf(graph, c));
     }
