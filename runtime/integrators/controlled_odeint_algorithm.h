@@ -4,7 +4,9 @@
 // are shortened to land on the boundary, and the step-size suggestion carries
 // over to the next TimeStep instead of restarting. A step is taken into a
 // scratch state, so that a step that turns out non-finite leaves the last
-// good state in the component.
+// good state in the component. The steppers keep no derivative between steps
+// (Cash-Karp and Fehlberg are not first-same-as-last), so a restart only moves
+// the time.
 
 #include <boost/numeric/odeint.hpp>
 
@@ -63,6 +65,12 @@ class ControlledOdeintAlgorithm final : public IntegrationBase {
   }
 
   double NextStepSize() const override { return dt_; }
+
+  Status Restart(double t) override {
+    if (component_ == nullptr) return Failure(Info(), t, "Restart was called without a successful Initialize", "");
+    t_ = t;
+    return Status::Ok();
+  }
 
  private:
   // One accepted step, retried with the controller's smaller sizes until accepted.

@@ -149,6 +149,20 @@ Status CvodeAlgorithm::Advance(double t_end, bool may_stop_early, AdvanceReport&
       [&](int flag, double t) { return SolverFailure(flag, t); });
 }
 
+Status CvodeAlgorithm::Restart(double t) {
+  if (run_.stateless) {
+    run_.t = t;
+    return Status::Ok();
+  }
+  if (!memory_) return Failure(Info(), t, "Restart was called without a successful Initialize", "");
+  const std::vector<double>& y = run_.record.component->y;
+  std::copy(y.begin(), y.end(), N_VGetArrayPointer(y_.get()));
+  SetupCheck check(Info(), t, CVodeGetReturnFlagName);
+  check(CVodeReInit(memory_.get(), t, y_.get()), "CVodeReInit");
+  if (check.ok()) run_.t = t;
+  return check.status();
+}
+
 void CvodeAlgorithm::ReleaseSolver() {
   memory_.reset();
   linear_system_.solver.reset();

@@ -4,7 +4,7 @@
 // formulas. Each sync step is one CVode call in CV_NORMAL mode with the stop
 // time at the boundary, so internal steps never cross a boundary where inputs
 // change and no interpolation is needed; the step size and order carry over
-// from one sync step to the next (no reinitialisation).
+// from one sync step to the next (reinitialised only by Restart).
 //
 // Linear solver: dense with the model's Jacobian (CVODE's difference quotient
 // when it has none), or KLU when sundials_support::UsesSparseLinearSolver says
@@ -26,6 +26,8 @@ class CvodeAlgorithm final : public IntegrationBase {
                     const StepLimits& limits) override;
   Status Advance(double t_end, bool may_stop_early, AdvanceReport& report) override;
   double NextStepSize() const override;
+  // CVodeReInit from the component's y.
+  Status Restart(double t) override;
 
  private:
   struct MemoryDeleter {

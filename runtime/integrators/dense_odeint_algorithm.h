@@ -2,8 +2,9 @@
 
 // An odeint dense-output stepper: it steps on at its own pace, across
 // TimeStep boundaries, and each boundary is hit exactly by interpolation.
-// When inputs change it restarts from the interpolated state with the step
-// size it had reached, because steps beyond the boundary used the old inputs.
+// When inputs change, or Restart changed the state, it restarts from the
+// component's state with the step size it had reached, because steps beyond
+// the boundary used the old inputs or the old state.
 
 #include <boost/numeric/odeint.hpp>
 
@@ -79,10 +80,18 @@ class DenseOdeintAlgorithm final : public IntegrationBase {
   // A step already taken beyond t_ ends the next sync step where it ends.
   double NextStepSize() const override {
     if (!stepper_) return 0;
-    return stepper_->current_time() > t_ ? stepper_->current_time() - t_ : stepper_->current_time_step();
+    const bool step_ahead = !restart_ && stepper_->current_time() > t_;
+    return step_ahead ? stepper_->current_time() - t_ : stepper_->current_time_step();
   }
 
   void InputsChanged() override { restart_ = true; }
+
+  Status Restart(double t) override {
+    if (!stepper_) return Failure(Info(), t, "Restart was called without a successful Initialize", "");
+    t_ = t;
+    restart_ = true;
+    return Status::Ok();
+  }
 
  private:
   // Names the first unknown that is no longer finite.

@@ -65,4 +65,10 @@ Status FixedStepAlgorithm::Advance(double t_end, bool, AdvanceReport& report) {
   return Status::Ok();
 }
 
+Status FixedStepAlgorithm::Restart(double t) {
+  if (component_ == nullptr) return Failure(Info(), t, "Restart was called without a successful Initialize", "");
+  t_ = t;
+  return Status::Ok();
+}
+
 }  // namespace cdpm::runtime

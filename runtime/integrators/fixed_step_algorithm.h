@@ -14,6 +14,8 @@ class FixedStepAlgorithm : public IntegrationBase {
   Status Initialize(ModelInstance& component, double t0, const Properties& properties,
                     const StepLimits& limits) final;
   Status Advance(double t_end, bool may_stop_early, AdvanceReport& report) final;
+  // A one-step method keeps nothing from the old state: only the time moves.
+  Status Restart(double t) final;
 
  protected:
   // Advances component().y from t by h; returns a ModelStatus.

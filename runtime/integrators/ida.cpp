@@ -2,8 +2,9 @@
 // F(t, y, y') = 0. The start is made consistent with IDACalcIC
 // (IDA_YA_YDP_INIT: the algebraic unknowns and all derivatives are computed
 // from the differential unknowns, with the `ddt` start values as the guess
-// for y'). Sync steps use IDA_NORMAL with the stop time at the boundary and
-// keep the step size and order from one sync step to the next. Linear solver
+// for y'); Restart does the same after IDAReInit. Sync steps use IDA_NORMAL
+// with the stop time at the boundary and keep the step size and order from one
+// sync step to the next. Linear solver
 // as for CVODE: dense with the model's Jacobian (or IDA's difference quotient),
 // KLU for large sparse models.
 
@@ -81,6 +82,7 @@ class Ida final : public IntegrationBase {
                     const StepLimits& limits) override;
   Status Advance(double t_end, bool may_stop_early, AdvanceReport& report) override;
   double NextStepSize() const override;
+  Status Restart(double t) override;
 
  private:
   struct MemoryDeleter {
@@ -103,6 +105,7 @@ class Ida final : public IntegrationBase {
   std::string SingularReason() const;
 
   SolverRun run_;
+  double time_step_ = 0;  // IDACalcIC's first output time is one TimeStep ahead
   // Declared so that IDA's memory is freed first and the context last.
   Context context_;
   Vector y_, yp_, id_;
@@ -187,7 +190,24 @@ Status Ida::Initialize(ModelInstance& component, double t0, const Properties& pr
   ApplyProperties(kIdaSetters, ida, properties, kIdaMaxOrder, max_step, check);
   if (check.ok()) AttachLinearSolver(check);
   if (!check.ok()) return check.status();
-  return ConsistentStart(t0, t0 + limits.time_step);
+  time_step_ = limits.time_step;
+  return ConsistentStart(t0, t0 + time_step_);
+}
+
+Status Ida::Restart(double t) {
+  if (run_.stateless) {
+    run_.t = t;
+    return Status::Ok();
+  }
+  if (!memory_) return Failure(Info(), t, "Restart was called without a successful Initialize", "");
+  const ModelInstance& component = *run_.record.component;
+  std::copy(component.y.begin(), component.y.end(), N_VGetArrayPointer(y_.get()));
+  std::copy(component.yp.begin(), component.yp.end(), N_VGetArrayPointer(yp_.get()));
+  SetupCheck check(Info(), t, IDAGetReturnFlagName);
+  check(IDAReInit(memory_.get(), t, y_.get(), yp_.get()), "IDAReInit");
+  if (!check.ok()) return check.status();
+  run_.t = t;
+  return ConsistentStart(t, t + time_step_);
 }
 
 Status Ida::ConsistentStart(double t0, double first_output) {

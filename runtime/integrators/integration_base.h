@@ -79,6 +79,18 @@ class IntegrationBase {
   // Inputs were changed from outside between sync steps; an algorithm with
   // internal state decides whether its history is still valid.
   virtual void InputsChanged() {}
+
+  // The component's y (and yp for a DAE) were changed at `t`, the time the
+  // last Advance reached (or t0), between sync steps: states switched by
+  // dynamic state selection, or an event's new values. Continue from them as
+  // from a new start at `t`, forgetting every history kept from the old values
+  // (SUNDIALS' multistep history, odeint's step taken beyond `t` and its
+  // first-same-as-last derivative); an adaptive odeint stepper keeps its step
+  // size as the next guess, SUNDIALS starts at order 1 with a new first step,
+  // and a DAE algorithm makes the algebraic unknowns and y' consistent with
+  // the new differential unknowns, as at the start. Inputs the caller changed
+  // with the values are taken into account too.
+  virtual Status Restart(double t) = 0;
 };
 
 using AlgorithmFactory = std::function<std::unique_ptr<IntegrationBase>()>;

@@ -2,7 +2,8 @@
 // inheriting IntegrationBase. This file is the whole recipe:
 //
 //   1. Derive from cdpm::runtime::IntegrationBase and implement Info(),
-//      Initialize() and Advance(). Evaluate the model only through the
+//      Initialize(), Advance() and Restart() (continue from a y changed
+//      between sync steps; forget what was kept of the old y). Evaluate the model only through the
 //      ModelInstance (its Rhs counts calls and reports NaN), write the result
 //      into component.y, and return Status::Fail(...) instead of printing.
 //   2. Describe the algorithm in an AlgorithmInfo: order, concept, the
@@ -66,6 +67,12 @@ class Midpoint final : public IntegrationBase {
     t_ = t_end;
     report.internal_steps = 1;
     report.time_reached = t_;
+    return Status::Ok();
+  }
+
+  // A one-step method keeps nothing of the old y.
+  Status Restart(double t) override {
+    t_ = t;
     return Status::Ok();
   }
 

@@ -21,3 +21,4 @@ cdpm_integrator_test(integrators_stateless_test stateless_test.cpp)
 # The example's static registrar must be linked as an object, so it is compiled into the test itself.
 cdpm_integrator_test(integrators_user_algorithm_test user_algorithm_test.cpp
                      ${PROJECT_SOURCE_DIR}/runtime/integrators/examples/midpoint_example.cpp)
+cdpm_integrator_test(integrators_restart_test restart_test.cpp)

@@ -64,6 +64,10 @@ class LoggingStretcher final : public IntegrationBase {
     return Status::Ok();
   }
   double NextStepSize() const override { return kStep; }
+  Status Restart(double t) override {
+    t_ = t;
+    return Status::Ok();
+  }
 
  private:
   static constexpr double kStep = kStepMicroseconds * 1e-6;
@@ -100,6 +104,10 @@ class AllocationFailure final : public IntegrationBase {
     t_ = t_end;
     report.time_reached = t_;
     report.internal_steps = 1;
+    return Status::Ok();
+  }
+  Status Restart(double t) override {
+    t_ = t;
     return Status::Ok();
   }
 
