@@ -10,9 +10,11 @@ std::string FormatStatistics(const RunStatistics& s) {
     const std::string who = c.name.empty() ? c.algorithm : c.name + " (" + c.algorithm + ")";
     text += fmt::format(
         "  {}: steps {}, function evaluations {}, jacobian evaluations {}, failures {}, "
-        "InternalStepsPerCycle {} (min {}, max {})\n",
+        "InternalStepsPerCycle {} (min {}, max {})",
         who, c.steps, c.rhs_evaluations, c.jacobian_evaluations, c.failures, c.last_cycle_steps, c.min_cycle_steps,
         c.max_cycle_steps);
+    if (c.state_sets > 0) text += fmt::format(", state switches {}", c.state_switches);
+    text += "\n";
   }
   text += fmt::format("  sync steps {}, cycles {}, cycle time mean {:.3g} s, max {:.3g} s, last {:.3g} s\n",
                       s.sync_steps, s.cycles, s.MeanCycleSeconds(), s.max_cycle_seconds, s.last_cycle_seconds);

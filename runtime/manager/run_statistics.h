@@ -19,6 +19,8 @@ struct ComponentStatistics {
   std::size_t last_cycle_steps = 0;  // InternalStepsPerCycle of the last cycle
   std::size_t min_cycle_steps = 0;
   std::size_t max_cycle_steps = 0;
+  std::size_t state_sets = 0;      // dynamic state selection (CompiledModel::state_sets)
+  std::size_t state_switches = 0;  // switches of a state set's states during the run, summed over its sets
 };
 
 struct RunStatistics {

@@ -13,6 +13,7 @@
 #include "runtime/integrators/linear_algebra_memory.h"
 #include "runtime/integrators/solver_failure.h"
 #include "runtime/manager/realtime_pacer.h"
+#include "runtime/manager/state_selection.h"
 
 namespace cdpm::runtime {
 
@@ -21,6 +22,7 @@ struct SimulatorManager::Component {
   const AlgorithmInfo* info = nullptr;
   std::unique_ptr<ModelInstance> instance;
   std::unique_ptr<IntegrationBase> integrator;
+  std::unique_ptr<StateSelection> state_selection;  // null without state sets
   bool outputs_routed = false;  // its outputs feed a route, so they are needed every step
   bool outputs_current = false;
   ComponentStatistics statistics;
@@ -166,8 +168,12 @@ MaybeRefusal SimulatorManager::AddComponent(ComponentSetup setup) {
       return Refusal{.kind = RefusalKind::StartValuesFailed, .subject = who, .reason = ModelStatusText(status)};
     }
   }
+  if (!model.state_sets.empty()) {
+    component->state_selection = std::make_unique<StateSelection>(model, setup.name.empty() ? "" : who);
+  }
   component->statistics.name = setup.name;
   component->statistics.algorithm = component->info->name;
+  component->statistics.state_sets = model.state_sets.size();
   component->setup = std::move(setup);
   components_.push_back(std::move(component));
   return {};
@@ -216,6 +222,20 @@ bool SimulatorManager::StretchesSyncSteps() const {
   if (!settings_.adaptive_time_step) return false;
   return std::all_of(components_.begin(), components_.end(),
                      [](const std::unique_ptr<Component>& c) { return c->info->error_estimation; });
+}
+
+bool SimulatorManager::StartStateSelection(RunOutcome& outcome) {
+  for (const std::unique_ptr<Component>& component : components_) {
+    if (!component->state_selection) continue;
+    const Status status = component->state_selection->Start(*component->instance, *component->info, 0.0);
+    component->outputs_current = false;
+    if (!status.ok()) {
+      outcome.end = RunEnd::SolverFailed;
+      outcome.failure = status.failure();
+      return false;
+    }
+  }
+  return true;
 }
 
 bool SimulatorManager::InitializeIntegrators(RunOutcome& outcome) {
@@ -295,6 +315,41 @@ bool SimulatorManager::AdvanceAll(double t, double target, bool may_stop_early, 
   return true;
 }
 
+// The choice is reviewed on the outputs at t, which the row and the routes
+// then use unless a switch changed them.
+bool SimulatorManager::ReviewStateSelection(double t, RunOutcome& outcome) {
+  for (const std::unique_ptr<Component>& component : components_) {
+    if (!component->state_selection) continue;
+    ModelInstance& instance = *component->instance;
+    if (!component->outputs_current) {
+      const int status = instance.UpdateOutputs(t);
+      if (status != kModelOk) {
+        outcome.end = RunEnd::SolverFailed;
+        outcome.failure = {component->info->name, t, std::string("evaluating the outputs: ") + ModelStatusText(status), ""};
+        return false;
+      }
+      component->outputs_current = true;
+    }
+    std::size_t switched_sets = 0;
+    Status status = component->state_selection->Review(instance, *component->info, t, switched_sets);
+    if (status.ok() && switched_sets > 0) {
+      component->outputs_current = false;
+      component->statistics.state_switches += switched_sets;
+      try {
+        status = component->integrator->Restart(t);
+      } catch (const std::bad_alloc&) {
+        status = OutOfMemory(*component->info, t, "while restarting");
+      }
+    }
+    if (!status.ok()) {
+      outcome.end = RunEnd::SolverFailed;
+      outcome.failure = status.failure();
+      return false;
+    }
+  }
+  return true;
+}
+
 bool SimulatorManager::UpdateOutputs(double t, bool for_row, RunOutcome& outcome) {
   for (const std::unique_ptr<Component>& component : components_) {
     if (component->outputs_current || component->setup.model->output_count == 0) continue;
@@ -366,6 +421,7 @@ RunOutcome SimulatorManager::Run() {
   for (SimulationObserver* observer : observers_) observer->OnStart(layout_, grid_.stop_time());
 
   RunOutcome outcome;
+  if (!StartStateSelection(outcome)) return Finish(outcome);
   if (!UpdateOutputs(0, true, outcome)) return Finish(outcome);
   Exchange();
   if (!InitializeIntegrators(outcome)) return Finish(outcome);
@@ -398,6 +454,7 @@ RunOutcome SimulatorManager::Run() {
     const bool on_grid = reached >= target;
     if (on_grid) k = target_k;
     t = on_grid ? target : reached;
+    if (!ReviewStateSelection(t, outcome)) break;
     if (!UpdateOutputs(t, false, outcome)) break;
     if (on_grid && (k == next_output || k == last)) {
       if (!Record(t, outcome)) break;

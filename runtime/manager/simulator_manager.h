@@ -13,6 +13,9 @@
 //   4. routes copy every source's value at t_k+1 to its destination input,
 //      all reading values published in 2, so no component sees another's
 //      newer value within a step.
+// A component with state sets (dynamic state selection, state_selection.h)
+// chooses its states before its integrator starts, and reviews the choice
+// after 1; when it switches, its integrator restarts at t_k+1.
 
 #include <chrono>
 #include <csignal>
@@ -104,7 +107,9 @@ class SimulatorManager {
   bool StretchesSyncSteps() const;
   StepLimits Limits() const;
   MaybeRefusal CheckMinTimeSteps() const;
+  bool StartStateSelection(RunOutcome& outcome);
   bool InitializeIntegrators(RunOutcome& outcome);
+  bool ReviewStateSelection(double t, RunOutcome& outcome);
   std::size_t ShortestStepper() const;
   bool AdvanceAll(double t, double target, bool may_stop_early, double& reached, RunOutcome& outcome);
   bool UpdateOutputs(double t, bool for_row, RunOutcome& outcome);
