@@ -53,7 +53,10 @@ struct ResultColumn {
 // inputs; a valid choice makes each row of A a distinct unit vector e_j and
 // leaves the other m columns of G (the dummies) nonsingular. Every position
 // below is into the instance's y, u or out; `out` is filled by each Rhs,
-// Residual or UpdateOutputs call.
+// Residual or UpdateOutputs call. The runtime chooses A from G at the start
+// values before the first step (runtime/manager/state_selection.h), so with
+// the model's own A singular there, an ODE form must still fill G and the
+// candidates' values (from their start guesses), returning its status.
 struct StateSet {
   std::vector<std::string> candidate_names;  // "x", "y"
   std::vector<std::string> constraint_names;  // the m rows: "lam.residual", "d/dt lam.residual"
