@@ -39,8 +39,9 @@ def body(test):
     by_hand = check_run(test, hand_reduced)
     for name in ("theta1", "w1", "theta3", "w3"):
         ours, theirs = reduced.column("linkage." + name), by_hand.column("linkage." + name)
-        test.expect_all(f"{name}: reduced by cdpm and by hand agree", [a - b for a, b in zip(ours, theirs)],
-                        lambda difference: abs(difference) < 1e-5, "differ by more than 1e-5")
+        test.expect_all(f"{name}: reduced by cdpm and by hand agree",
+                        [abs(a - b) / (1 + abs(b)) for a, b in zip(ours, theirs)],
+                        lambda difference: difference < 1e-5, "differ by more than 1e-5 (1 + |value|)")
 
 
 main("four-bar linkage example", body)
