@@ -1,6 +1,7 @@
 add_library(cdpm_analysis
   analyse.cpp
   dae_check.cpp
+  dae_ode_form.cpp
   dependency_graph.cpp
   explain_loops.cpp
   linearity.cpp

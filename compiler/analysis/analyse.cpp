@@ -1,11 +1,13 @@
 #include "compiler/analysis/analyse.h"
 
 #include "compiler/analysis/dae_check.h"
+#include "compiler/analysis/dae_ode_form.h"
 #include "compiler/analysis/loop_plan.h"
 #include "compiler/analysis/loop_report.h"
 #include "compiler/analysis/node_names.h"
 #include "compiler/analysis/residual_form.h"
 #include "compiler/analysis/structure.h"
+#include "cdpm/check.h"
 
 namespace cdpm::analysis {
 
@@ -122,19 +124,49 @@ void UseResidualForm(AnalysedModel& analysed, ResidualSystem system, DiagnosticE
   }
 }
 
-// Where a DAE model first says it is one: an algebraic's declaration or a `.residual`.
-void ReportOdeSolverTypeForDae(const ir::ResolvedModel& model, DiagnosticEngine& diagnostics) {
-  DiagnosticBuilder error = diagnostics.Emit(model.span, DiagnosticId::OdeSolverTypeForDae, model.name);
-  for (const ir::Equation& equation : model.equations) {
-    if (equation.form != ir::EquationForm::Residual) continue;
-    error.Note(equation.target_span, DiagnosticId::DaeFormBecause, "this '.residual' equation");
-    break;
+// "'vx.ddt', 'vy.ddt', 'lam' are solved exactly (a linear block of 3, by symbolic elimination)".
+std::string DaeBlockText(const ir::ResolvedModel& model, const EvaluationBlock& block) {
+  const std::size_t size = block.members.size();
+  std::string text = CompactList(model, block.members, true, kShownListItems) + (size == 1 ? " is" : " are");
+  const std::string of = " block of " + std::to_string(size);
+  switch (block.solve) {
+    case LoopSolve::SymbolicElimination: return text + " solved exactly (a linear" + of + ", by symbolic elimination)";
+    case LoopSolve::DenseLu: return text + " solved exactly (a linear" + of + ", by a dense LU factorization)";
+    case LoopSolve::Newton:
+      return text + " solved by Newton iteration from the previous solution (a nonlinear" + of + ")";
+    case LoopSolve::None: break;
   }
-  if (!model.algebraics.empty()) {
-    error.Note(model.algebraics.front().span, DiagnosticId::DaeFormBecause,
-               "the algebraic '" + model.algebraics.front().name + "'");
+  CDPM_UNREACHABLE("every residual block has a solving plan");
+}
+
+// SolverType ODE on a DAE: y holds the states, and each evaluation solves the
+// residual blocks for the derivatives, algebraics and defined values.
+void UseOdeFormOfDae(AnalysedModel& analysed, DiagnosticEngine& diagnostics) {
+  analysed.form = EvaluationForm::Ode;
+  analysed.blocks = DaeOdeBlocks(analysed.model);
+  symbolic::Engine engine(analysed.model.graph);
+  std::string solved;
+  std::size_t shown = 0, unshown = 0;
+  std::size_t unreported[4] = {0, 0, 0, 0};  // by LoopSolve
+  for (EvaluationBlock& block : analysed.blocks) {
+    if (!block.is_loop) continue;
+    PlanLoop(engine, block);
+    if (shown++ < kShownLoopNotes) {
+      solved += (solved.empty() ? "" : "; ") + DaeBlockText(analysed.model, block);
+    } else {
+      ++unshown;
+      ++unreported[static_cast<std::size_t>(block.solve)];
+    }
   }
-  error.Note(SourceSpan{}, DiagnosticId::DaeSolverTypeRemedy);
+  if (unshown > 0) {
+    solved += "; and " + std::to_string(unshown) + " more blocks (" +
+              std::to_string(unreported[static_cast<std::size_t>(LoopSolve::SymbolicElimination)] +
+                             unreported[static_cast<std::size_t>(LoopSolve::DenseLu)]) +
+              " solved exactly, " + std::to_string(unreported[static_cast<std::size_t>(LoopSolve::Newton)]) +
+              " by Newton iteration)";
+  }
+  if (solved.empty()) solved = "every unknown is computed directly";
+  diagnostics.Emit(analysed.model.span, DiagnosticId::DaeSolvedAsOde, analysed.model.name, solved);
 }
 
 }  // namespace
@@ -167,8 +199,8 @@ std::optional<AnalysedModel> Analyse(ir::ResolvedModel model, ir::SolverType sol
 
   if (analysed.model_class == ModelClass::Dae) {
     if (solver_type == ir::SolverType::Ode) {
-      ReportOdeSolverTypeForDae(analysed.model, diagnostics);
-      return std::nullopt;
+      UseOdeFormOfDae(analysed, diagnostics);
+      return std::optional<AnalysedModel>(std::move(analysed));
     }
     UseResidualForm(analysed, std::move(*examined.residual_system), diagnostics);
     return std::optional<AnalysedModel>(std::move(analysed));

@@ -19,13 +19,24 @@ enum class ModelClass : std::uint8_t { Ode, OdeWithLoop, Dae };
 // "ODE", "ODE with algebraic loop" or "DAE", as `cdpm check` prints them.
 std::string_view ModelClassName(ModelClass model_class);
 
-// A node of the dependency graph: a `.ddt` target or an output/var.
+// A node of the dependency graph: a `.ddt` target or an output/var; in the
+// ODE form of a DAE also an algebraic, which the evaluation solves for.
 struct NodeRef {
-  enum class Kind : std::uint8_t { Derivative, Defined } kind = Kind::Derivative;
-  std::uint32_t index = 0;  // into ResolvedModel::states or ::defined
+  enum class Kind : std::uint8_t { Derivative, Defined, Algebraic } kind = Kind::Derivative;
+  std::uint32_t index = 0;  // into ResolvedModel::states, ::defined or ::algebraics
 
   friend bool operator==(const NodeRef&, const NodeRef&) = default;
 };
+
+// The leaf operation that reads a node's value: Op::Derivative, Op::Defined or Op::Algebraic.
+inline ir::Op LeafOp(NodeRef ref) {
+  switch (ref.kind) {
+    case NodeRef::Kind::Derivative: return ir::Op::Derivative;
+    case NodeRef::Kind::Defined: return ir::Op::Defined;
+    case NodeRef::Kind::Algebraic: return ir::Op::Algebraic;
+  }
+  return ir::Op::Derivative;
+}
 
 // One strongly connected component of two or more nodes, or a node reading itself.
 struct AlgebraicLoop {
@@ -53,10 +64,14 @@ using symbolic::MatrixEntry;
 // its own members and the members of earlier blocks.
 struct EvaluationBlock {
   std::vector<NodeRef> members;
-  std::vector<ir::ExprId> rhs;  // rhs[i] defines members[i]
+  std::vector<ir::ExprId> rhs;  // rhs[i] defines members[i]; empty when `residuals` is not
+  // The ODE form of a DAE: the block solves residuals(members) = 0, residuals[i]
+  // being the equation matched to members[i] as F = 0 (`x.ddt = e` as x.ddt - e,
+  // `x.residual = e` as e). Such a block is always solved (is_loop), even of one member.
+  std::vector<ir::ExprId> residuals;
   bool is_loop = false;
   bool linear = false;
-  std::uint32_t loop = UINT32_MAX;  // index into AnalysedModel::loops when is_loop
+  std::uint32_t loop = UINT32_MAX;  // index into AnalysedModel::loops when is_loop and `rhs` is used
 
   // The loop-solving plan, filled for SolverType ODE only. The expressions read
   // the members' own Op::Derivative / Op::Defined leaves, so they are evaluated
@@ -64,9 +79,11 @@ struct EvaluationBlock {
   LoopSolve solve = LoopSolve::None;
   // SymbolicElimination and DenseLu: matrix * x = vector, where x are the
   // members and neither matrix nor vector reads a member.
-  // Newton: vector[i] = members[i] - rhs[i] is the residual, and matrix its
-  // Jacobian d vector[i] / d members[j] (structural non-zeros only). Start from
-  // the members' values at the previous evaluation (their start: 0 at the first).
+  // Newton: vector[i] = members[i] - rhs[i] (or residuals[i]) is the residual,
+  // and matrix its Jacobian d vector[i] / d members[j] (structural non-zeros
+  // only). Start from the members' values at the previous evaluation (at the
+  // first, their variables' start guesses: an algebraic's start, a state's
+  // `ddt`; 0 without one).
   std::vector<MatrixEntry> matrix;
   std::vector<ir::ExprId> vector;
   // SymbolicElimination: solution[i] is members[i]'s value (Cramer's rule), valid
@@ -97,7 +114,8 @@ struct AnalysedModel {
   // 0: an ODE or implicit ODE; 1: index-1 DAE. Higher indices are rejected.
   int structural_index = 0;
 
-  // Ode form: every `.ddt` and defined node, in evaluation order.
+  // Ode form: every `.ddt` and defined node, in evaluation order; for a DAE
+  // (SolverType ODE) also every algebraic, y holding the states only.
   std::vector<EvaluationBlock> blocks;
 
   // Dae form: residuals[i] = 0 is the equation belonging to unknowns[i]. The

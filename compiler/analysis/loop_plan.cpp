@@ -7,9 +7,7 @@
 namespace cdpm::analysis {
 namespace {
 
-ir::ExprId LeafOf(ir::ExprGraph& graph, NodeRef ref) {
-  return graph.Leaf(ref.kind == NodeRef::Kind::Derivative ? ir::Op::Derivative : ir::Op::Defined, ref.index);
-}
+ir::ExprId LeafOf(ir::ExprGraph& graph, NodeRef ref) { return graph.Leaf(LeafOp(ref), ref.index); }
 
 // The determinant of a dense matrix of at most kMaxEliminatedLoopSize rows, by
 // expansion along the first row.
@@ -44,26 +42,50 @@ void EliminateSymbolically(symbolic::Engine& engine, EvaluationBlock& block) {
   }
 }
 
+// The expression with every member replaced by 0.
+ir::ExprId AtZeroMembers(symbolic::Engine& engine, ir::ExprId root, const std::vector<ir::ExprId>& sorted_leaves) {
+  ir::ExprId zero = engine.Zero();
+  return engine.Substitute(root, [&](ir::ExprId leaf) {
+    return std::binary_search(sorted_leaves.begin(), sorted_leaves.end(), leaf) ? zero : ir::kNoExpr;
+  });
+}
+
+// A block of residual equations F(w) = 0: Newton on F with Jacobian dF/dw
+// or, when F is affine in w, F(w) = M w + F(0), so M w = -F(0).
+void PlanResidualBlock(symbolic::Engine& engine, EvaluationBlock& block, const std::vector<ir::ExprId>& leaves) {
+  block.matrix = symbolic::ResidualJacobian(engine, block.residuals, leaves);
+  if (!block.linear) {
+    block.solve = LoopSolve::Newton;
+    block.vector = block.residuals;
+    return;
+  }
+  std::vector<ir::ExprId> sorted_leaves = leaves;
+  std::sort(sorted_leaves.begin(), sorted_leaves.end());
+  for (ir::ExprId residual : block.residuals)
+    block.vector.push_back(engine.Neg(AtZeroMembers(engine, residual, sorted_leaves)));
+}
+
 }  // namespace
 
 void PlanLoop(symbolic::Engine& engine, EvaluationBlock& block) {
   ir::ExprGraph& graph = engine.graph();
   std::vector<ir::ExprId> leaves;
   for (NodeRef ref : block.members) leaves.push_back(LeafOf(graph, ref));
-  block.matrix = symbolic::IdentityMinusJacobian(engine, block.rhs, leaves);
-  if (!block.linear) {
-    block.solve = LoopSolve::Newton;
-    for (std::size_t i = 0; i < block.members.size(); ++i) block.vector.push_back(engine.Sub(leaves[i], block.rhs[i]));
-    return;
+  if (!block.residuals.empty()) {
+    PlanResidualBlock(engine, block, leaves);
+    if (!block.linear) return;
+  } else {
+    block.matrix = symbolic::IdentityMinusJacobian(engine, block.rhs, leaves);
+    if (!block.linear) {
+      block.solve = LoopSolve::Newton;
+      for (std::size_t i = 0; i < block.members.size(); ++i) block.vector.push_back(engine.Sub(leaves[i], block.rhs[i]));
+      return;
+    }
+    // rhs(x) = A x + b, so (I - A) x = b with b = rhs(0).
+    std::vector<ir::ExprId> sorted_leaves = leaves;
+    std::sort(sorted_leaves.begin(), sorted_leaves.end());
+    for (ir::ExprId rhs : block.rhs) block.vector.push_back(AtZeroMembers(engine, rhs, sorted_leaves));
   }
-  // rhs(x) = A x + b, so (I - A) x = b with b = rhs(0).
-  std::vector<ir::ExprId> sorted_leaves = leaves;
-  std::sort(sorted_leaves.begin(), sorted_leaves.end());
-  ir::ExprId zero = engine.Zero();
-  auto to_zero = [&](ir::ExprId leaf) {
-    return std::binary_search(sorted_leaves.begin(), sorted_leaves.end(), leaf) ? zero : ir::kNoExpr;
-  };
-  for (ir::ExprId rhs : block.rhs) block.vector.push_back(engine.Substitute(rhs, to_zero));
   if (block.members.size() <= kMaxEliminatedLoopSize) {
     block.solve = LoopSolve::SymbolicElimination;
     EliminateSymbolically(engine, block);

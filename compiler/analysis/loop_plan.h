@@ -1,7 +1,8 @@
 #pragma once
 
 // The plan for solving an algebraic loop inside EvaluateDiffEquations
-// (SolverType ODE): exact for a linear loop, Newton for a nonlinear one.
+// (SolverType ODE): exact for a linear loop, Newton for a nonlinear one; the
+// same for a block of residual equations of a DAE solved as an ODE.
 
 #include "compiler/analysis/analysed_model.h"
 #include "compiler/symbolic/differentiate.h"
@@ -13,7 +14,7 @@ namespace cdpm::analysis {
 inline constexpr std::size_t kMaxEliminatedLoopSize = 3;
 
 // Fills block.solve, matrix, vector, solution and determinant from its
-// members, rhs and `linear` flag, growing the graph.
+// members, rhs (or residuals) and `linear` flag, growing the graph.
 void PlanLoop(symbolic::Engine& engine, EvaluationBlock& block);
 
 }  // namespace cdpm::analysis

@@ -28,7 +28,12 @@ std::size_t RunLength(const ir::ResolvedModel& model, const std::vector<NodeRef>
 }  // namespace
 
 const ir::Variable& NodeVariable(const ir::ResolvedModel& model, NodeRef ref) {
-  return ref.kind == NodeRef::Kind::Derivative ? model.states[ref.index] : model.defined[ref.index];
+  switch (ref.kind) {
+    case NodeRef::Kind::Derivative: return model.states[ref.index];
+    case NodeRef::Kind::Defined: return model.defined[ref.index];
+    case NodeRef::Kind::Algebraic: return model.algebraics[ref.index];
+  }
+  return model.states[ref.index];
 }
 
 std::string NodeName(const ir::ResolvedModel& model, NodeRef ref) {

@@ -41,6 +41,7 @@ unsigned ArgumentOf(Buffer buffer) {
     case Buffer::Out: return kOut;
     case Buffer::Scratch: return kScratch;
     case Buffer::Jac: return kJac;
+    case Buffer::Guess: return kWork;
   }
   return kY;
 }
@@ -651,7 +652,8 @@ void ModuleEmitter::DefineInitialize() {
   llvm::Value* yp = b_.CreateSelect(b_.CreateIsNull(yp_argument), WorkBuffer(shell.unknown_count), yp_argument);
   llvm::Value* null = llvm::ConstantPointerNull::get(p);
   llvm::Value* work = function->getArg(5);
-  // A new start: every Newton loop starts from zero, as in fresh work memory.
+  // A new start: every Newton loop starts from zero, as in fresh work memory,
+  // except the members whose variables give a start guess (the chunks set those).
   if (work_layout_.guess_count > 0)
     b_.CreateMemSet(work, b_.getInt8(0), b_.getInt64(work_layout_.guess_count * sizeof(double)), llvm::MaybeAlign(8));
   CallChunks(ChunkGroup::Initialize, {llvm::ConstantFP::get(Double(), 0.0), function->getArg(1), yp, function->getArg(0),

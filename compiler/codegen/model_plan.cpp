@@ -5,6 +5,7 @@
 #include <set>
 #include "cdpm/check.h"
 
+#include "compiler/codegen/work_layout.h"
 #include "compiler/symbolic/differentiate.h"
 #include "compiler/symbolic/loop_matrix.h"
 
@@ -90,6 +91,7 @@ class Planner {
     }
     HoistParameterExpressions();
     PlanInitialize();
+    PlanStartGuesses();
     plan_.shell.parameter_storage = plan_.shell.parameter_count + plan_.derived.size();
     return std::move(plan_);
   }
@@ -107,11 +109,24 @@ class Planner {
   void HoistParameterExpressions();
   void PlanInitialize();
 
-  ExprId LeafOf(const NodeRef& ref) {
-    return plan_.graph.Leaf(ref.kind == NodeRef::Kind::Derivative ? Op::Derivative : Op::Defined, ref.index);
-  }
+  ExprId LeafOf(const NodeRef& ref) { return plan_.graph.Leaf(analysis::LeafOp(ref), ref.index); }
   Slot SlotOf(const NodeRef& ref) const {
-    return ref.kind == NodeRef::Kind::Derivative ? plan_.state_derivative.at(ref.index) : plan_.defined_value.at(ref.index);
+    switch (ref.kind) {
+      case NodeRef::Kind::Derivative: return plan_.state_derivative.at(ref.index);
+      case NodeRef::Kind::Defined: return plan_.defined_value.at(ref.index);
+      case NodeRef::Kind::Algebraic: return plan_.algebraic_value.at(ref.index);
+    }
+    CDPM_UNREACHABLE("a NodeRef::Kind out of range");
+  }
+  // The start guess a Newton member's variable gives: an algebraic's start, a
+  // state's `ddt`, an output's or var's start; kNoExpr for none.
+  ExprId StartGuessOf(const NodeRef& ref) const {
+    switch (ref.kind) {
+      case NodeRef::Kind::Derivative: return model_.states.at(ref.index).ddt_guess;
+      case NodeRef::Kind::Defined: return model_.defined.at(ref.index).start;
+      case NodeRef::Kind::Algebraic: return model_.algebraics.at(ref.index).start;
+    }
+    CDPM_UNREACHABLE("a NodeRef::Kind out of range");
   }
   void Assign(std::vector<Step>& steps, Slot target, ExprId value, ExprId defines = kNoExpr,
               std::int64_t unless_preset = -1) {
@@ -120,6 +135,7 @@ class Planner {
     steps.push_back(std::move(step));
   }
   LoopSolve PlanLoop(const analysis::EvaluationBlock& block);
+  void PlanStartGuesses();
   template <typename VariableOf, typename TotalOf>
   SparseRow TotalDerivative(ExprId rhs, VariableOf variable_of, TotalOf total_of);
   template <typename VariableOf, typename TotalOf>
@@ -134,6 +150,10 @@ class Planner {
   symbolic::Engine engine_{plan_.graph};
   std::vector<std::int64_t> output_of_defined_;
   std::vector<std::int64_t> unknown_of_state_, unknown_of_algebraic_, unknown_of_defined_;
+  // ODE form of a DAE: the position in `out` of each algebraic that is a result column.
+  std::vector<std::int64_t> output_of_algebraic_;
+  // (LoopSolve::id, member, start expression) of each Newton member that has a start guess.
+  std::vector<std::tuple<std::uint32_t, std::uint32_t, ExprId>> start_guesses_;
   std::uint32_t loop_count_ = 0;
   bool with_jacobians_;
 };
@@ -152,6 +172,17 @@ void Planner::DescribeInterface() {
     if (model_.defined[k].kind != ir::VarKind::Output) continue;
     output_of_defined_[k] = static_cast<std::int64_t>(shell.output_names.size());
     shell.output_names.push_back(model_.defined[k].name);
+  }
+  const std::size_t defined_outputs = shell.output_names.size();
+  // Solved as an ODE, a DAE computes its algebraics in the evaluation: those
+  // that are results follow the outputs in `out`.
+  output_of_algebraic_.assign(model_.algebraics.size(), kNotAnUnknown);
+  if (!dae()) {
+    for (std::size_t a = 0; a < model_.algebraics.size(); ++a) {
+      if (!model_.algebraics[a].in_results) continue;
+      output_of_algebraic_[a] = static_cast<std::int64_t>(shell.output_names.size());
+      shell.output_names.push_back(model_.algebraics[a].name);
+    }
   }
   shell.output_count = shell.output_names.size();
 
@@ -195,10 +226,15 @@ void Planner::DescribeInterface() {
   }
   for (std::size_t a = 0; a < model_.algebraics.size(); ++a) {
     if (!model_.algebraics[a].in_results) continue;
-    shell.columns.push_back(
-        {Column::Source::Unknown, static_cast<std::uint32_t>(unknown_of_algebraic_[a]), model_.algebraics[a].name});
+    if (dae()) {
+      shell.columns.push_back(
+          {Column::Source::Unknown, static_cast<std::uint32_t>(unknown_of_algebraic_[a]), model_.algebraics[a].name});
+    } else {
+      shell.columns.push_back(
+          {Column::Source::Output, static_cast<std::uint32_t>(output_of_algebraic_[a]), model_.algebraics[a].name});
+    }
   }
-  for (std::size_t o = 0; o < shell.output_names.size(); ++o)
+  for (std::size_t o = 0; o < defined_outputs; ++o)
     shell.columns.push_back({Column::Source::Output, static_cast<std::uint32_t>(o), shell.output_names[o]});
 }
 
@@ -211,6 +247,13 @@ void Planner::LayOutStorage() {
     plan_.state_derivative.push_back(dae() ? unknown(Buffer::Yp, position) : unknown(Buffer::F, position));
   }
   for (std::size_t a = 0; a < model_.algebraics.size(); ++a) {
+    if (!dae()) {
+      // The ODE form of a DAE solves it in the evaluation.
+      plan_.algebraic_value.push_back(output_of_algebraic_[a] != kNotAnUnknown
+                                          ? unknown(Buffer::Out, output_of_algebraic_[a])
+                                          : unknown(Buffer::Scratch, static_cast<std::int64_t>(plan_.scratch_count++)));
+      continue;
+    }
     std::int64_t position = unknown_of_algebraic_[a];
     CDPM_CHECK(position != kNotAnUnknown, "every algebraic is one of the DAE unknowns");
     plan_.algebraic_value.push_back(unknown(Buffer::Y, position));
@@ -241,7 +284,22 @@ LoopSolve Planner::PlanLoop(const analysis::EvaluationBlock& block) {
   loop.vector = block.vector;
   loop.solutions = block.solution;
   loop.determinant = block.determinant;
+  if (loop.mode == LoopSolve::Mode::Newton) {
+    for (std::uint32_t i = 0; i < size; ++i) {
+      ExprId start = StartGuessOf(block.members[i]);
+      if (start != kNoExpr) start_guesses_.emplace_back(loop.id, i, start);
+    }
+  }
   return loop;
+}
+
+// After the parameters and derived slots: Newton starts from the members'
+// start guesses at the first evaluation after `initialize`.
+void Planner::PlanStartGuesses() {
+  if (start_guesses_.empty()) return;
+  const WorkLayout layout = LayOutWork(plan_);
+  for (const auto& [loop, member, start] : start_guesses_)
+    Assign(plan_.initialize, {Buffer::Guess, static_cast<std::uint32_t>(layout.guess_offset.at(loop) + member)}, start);
 }
 
 void Planner::PlanOdeRhs() {
@@ -335,7 +393,8 @@ ExprId Planner::SensitivityLeaf() {
 }
 
 // A solved loop z = h(y, z) by implicit differentiation: (I - dh/dz) dz/dy =
-// dh/dy at the solved z, where dh/dy already carries earlier blocks' totals.
+// dh/dy at the solved z, where dh/dy already carries earlier blocks' totals;
+// a block of residuals F(y, z) = 0 likewise: dF/dz dz/dy = -dF/dy.
 // Linear steps solve for every column the loop depends on, a group of columns
 // per factorisation, and fail as the loop solve does when the matrix is
 // singular. The inverse of an irreducible matrix is full, so each member
@@ -348,15 +407,19 @@ std::vector<SparseRow> Planner::LoopTotalDerivatives(const analysis::EvaluationB
   for (const NodeRef& member : block.members) member_leaves.push_back(LeafOf(member));
   // The loop solve's own matrix, rebuilt from the equations (hash-consing
   // returns the analysis's nodes): a hand-made plan cannot hide a singular one.
+  const bool residual_block = !block.residuals.empty();
   std::vector<ExprId> matrix(size * size, engine_.Zero());
-  for (const symbolic::MatrixEntry& entry : symbolic::IdentityMinusJacobian(engine_, block.rhs, member_leaves))
+  for (const symbolic::MatrixEntry& entry :
+       residual_block ? symbolic::ResidualJacobian(engine_, block.residuals, member_leaves)
+                      : symbolic::IdentityMinusJacobian(engine_, block.rhs, member_leaves))
     matrix[entry.row * size + entry.col] = entry.value;
   std::vector<std::map<std::uint32_t, ExprId>> by_y(size);
   std::set<std::uint32_t> column_set;  // of y
   for (std::size_t i = 0; i < size; ++i) {
     // The members' own totals are still empty, so this is the part through y and earlier blocks.
-    for (const auto& [column, value] : TotalDerivative(block.rhs[i], variable_of, total_of)) {
-      by_y[i].emplace(column, value);
+    const ExprId row = residual_block ? block.residuals[i] : block.rhs[i];
+    for (const auto& [column, value] : TotalDerivative(row, variable_of, total_of)) {
+      by_y[i].emplace(column, residual_block ? engine_.Neg(value) : value);
       column_set.insert(column);
     }
   }
@@ -386,17 +449,24 @@ std::vector<SparseRow> Planner::LoopTotalDerivatives(const analysis::EvaluationB
 }
 
 void Planner::PlanOdeJacobian() {
-  std::vector<SparseRow> derivative_total(model_.states.size()), defined_total(model_.defined.size());
+  std::vector<SparseRow> derivative_total(model_.states.size()), defined_total(model_.defined.size()),
+      algebraic_total(model_.algebraics.size());
   auto variable_of = [](const ir::Node& leaf) -> std::int64_t {
     return leaf.op == Op::State ? static_cast<std::int64_t>(leaf.index) : kNotAnUnknown;
   };
   auto total_of = [&](const ir::Node& leaf) -> const SparseRow* {
     if (leaf.op == Op::Derivative) return &derivative_total.at(leaf.index);
     if (leaf.op == Op::Defined) return &defined_total.at(leaf.index);
+    if (leaf.op == Op::Algebraic) return &algebraic_total.at(leaf.index);
     return nullptr;
   };
   auto total_row = [&](const NodeRef& member) -> SparseRow& {
-    return (member.kind == NodeRef::Kind::Derivative ? derivative_total : defined_total).at(member.index);
+    switch (member.kind) {
+      case NodeRef::Kind::Derivative: return derivative_total.at(member.index);
+      case NodeRef::Kind::Defined: return defined_total.at(member.index);
+      case NodeRef::Kind::Algebraic: return algebraic_total.at(member.index);
+    }
+    CDPM_UNREACHABLE("a NodeRef::Kind out of range");
   };
   for (const analysis::EvaluationBlock& block : analysed_.blocks) {
     if (block.is_loop) {
@@ -506,8 +576,10 @@ void Planner::PlanInitialize() {
     start[static_cast<std::size_t>(unknown_of_state_[j])] = or_zero(model_.states[j].start);
     ddt_guess[static_cast<std::size_t>(unknown_of_state_[j])] = or_zero(model_.states[j].ddt_guess);
   }
-  for (std::size_t a = 0; a < model_.algebraics.size(); ++a)
+  for (std::size_t a = 0; a < model_.algebraics.size(); ++a) {
+    if (unknown_of_algebraic_[a] == kNotAnUnknown) continue;  // solved in the evaluation: a start guess
     start[static_cast<std::size_t>(unknown_of_algebraic_[a])] = or_zero(model_.algebraics[a].start);
+  }
   // One buffer at a time, so that runs of constants become one table-driven loop.
   for (std::uint32_t j = 0; j < n(); ++j) Assign(plan_.initialize, {Buffer::Y, j}, start[j], kNoExpr, pc + j);
   for (std::uint32_t j = 0; j < n(); ++j) Assign(plan_.initialize, {Buffer::Yp, j}, ddt_guess[j], kNoExpr, pc + j);

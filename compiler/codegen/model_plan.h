@@ -20,8 +20,9 @@
 
 namespace cdpm::codegen {
 
-// The arrays a generated function sees. F is ydot (ODE) or res (DAE).
-enum class Buffer : std::uint8_t { Y, Yp, P, U, F, Out, Scratch, Jac };
+// The arrays a generated function sees. F is ydot (ODE) or res (DAE); Guess
+// is the Newton start guesses at the front of the work memory (work_layout.h).
+enum class Buffer : std::uint8_t { Y, Yp, P, U, F, Out, Scratch, Jac, Guess };
 
 struct Slot {
   Buffer buffer = Buffer::Y;
@@ -90,7 +91,7 @@ struct ModelPlan {
   std::vector<ir::ExprId> derived;
   std::vector<std::uint32_t> derived_slot;
 
-  std::vector<Step> initialize;  // parameters, derived slots, unknowns, inputs
+  std::vector<Step> initialize;  // parameters, derived slots, unknowns, inputs, Newton start guesses
   std::vector<Step> evaluate;    // ode_rhs or dae_residual, outputs included
   std::vector<Step> jacobian;    // loop sensitivities, then sparse values, after `evaluate` has run
   bool has_jacobian = false;     // false when planned without Jacobians

@@ -5,7 +5,9 @@
 // Jacobian of the Newton residual z - h(z), and the matrix of the loop's
 // sensitivities dz/dy = (I - dh/dz)^-1 dh/dy. Analysis plans the loop solve
 // with it and code generation the sensitivities; the DAE form has no block
-// matrix (IDA's Jacobian is dF/dy + cj dF/dyp, residual by residual).
+// matrix (IDA's Jacobian is dF/dy + cj dF/dyp, residual by residual). A block
+// of residual equations F(w) = 0 (a DAE solved as an ODE) has the matrix
+// dF/dw in both roles: Newton's Jacobian and dw/dy = -(dF/dw)^-1 dF/dy.
 
 #include <cstdint>
 #include <span>
@@ -27,5 +29,10 @@ struct MatrixEntry {
 // reads, and the diagonal always. `members` are the members' leaf nodes.
 std::vector<MatrixEntry> IdentityMinusJacobian(Engine& engine, std::span<const ir::ExprId> rhs,
                                                std::span<const ir::ExprId> members);
+
+// dF/dw for residuals F over members w, with the same pattern: an entry for
+// each member residuals[row] reads, and the diagonal always.
+std::vector<MatrixEntry> ResidualJacobian(Engine& engine, std::span<const ir::ExprId> residuals,
+                                          std::span<const ir::ExprId> members);
 
 }  // namespace cdpm::symbolic
