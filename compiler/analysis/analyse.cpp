@@ -124,16 +124,23 @@ void UseResidualForm(AnalysedModel& analysed, ResidualSystem system, DiagnosticE
   }
 }
 
-// "'vx.ddt', 'vy.ddt', 'lam' are solved exactly (a linear block of 3, by symbolic elimination)".
+// "'vx.ddt', 'vy.ddt', 'lam' are solved exactly (a linear block of 3, by
+// symbolic elimination)", "'z' is solved by Newton iteration from the previous
+// solution (nonlinear in it)".
 std::string DaeBlockText(const ir::ResolvedModel& model, const EvaluationBlock& block) {
   const std::size_t size = block.members.size();
-  std::string text = CompactList(model, block.members, true, kShownListItems) + (size == 1 ? " is" : " are");
+  std::string text = CompactList(model, block.members, true, kShownListItems);
+  if (size == 1) {
+    return text + (block.solve == LoopSolve::Newton ? " is solved by Newton iteration from the previous solution "
+                                                      "(nonlinear in it)"
+                                                    : " is solved exactly (linear in it)");
+  }
   const std::string of = " block of " + std::to_string(size);
   switch (block.solve) {
-    case LoopSolve::SymbolicElimination: return text + " solved exactly (a linear" + of + ", by symbolic elimination)";
-    case LoopSolve::DenseLu: return text + " solved exactly (a linear" + of + ", by a dense LU factorization)";
+    case LoopSolve::SymbolicElimination: return text + " are solved exactly (a linear" + of + ", by symbolic elimination)";
+    case LoopSolve::DenseLu: return text + " are solved exactly (a linear" + of + ", by a dense LU factorization)";
     case LoopSolve::Newton:
-      return text + " solved by Newton iteration from the previous solution (a nonlinear" + of + ")";
+      return text + " are solved by Newton iteration from the previous solution (a nonlinear" + of + ")";
     case LoopSolve::None: break;
   }
   CDPM_UNREACHABLE("every residual block has a solving plan");

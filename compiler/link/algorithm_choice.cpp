@@ -1,5 +1,6 @@
 #include "compiler/link/algorithm_choice.h"
 
+#include "compiler/analysis/structure.h"
 #include "compiler/link/quoting.h"
 #include "compiler/sema/suggest.h"
 
@@ -16,6 +17,20 @@ const AlgorithmInfo* FindAlgorithm(const std::string& name, DiagnosticEngine& di
   diagnostics.Emit(SourceSpan{}, DiagnosticId::UnknownAlgorithm, name, sema::SuggestionSuffix(name, names),
                    JoinQuoted(names));
   return nullptr;
+}
+
+void ResolveAutoSolverType(const RunOverrides& request, bool single_model, std::span<const ir::ResolvedModel> models,
+                           std::vector<ir::Component>& components, DiagnosticEngine& diagnostics) {
+  if (!single_model || request.solver_type || request.solver.empty()) return;
+  const AlgorithmInfo* solver = AlgorithmCatalogue::Instance().Find(request.solver);
+  if (solver == nullptr || solver->kind != AlgorithmKind::Ode) return;
+  for (ir::Component& component : components) {
+    if (component.solver_type != ir::SolverType::Auto) continue;
+    component.solver_type = ir::SolverType::Ode;
+    const ir::ResolvedModel& model = models[component.model];
+    if (analysis::IsDaeForm(model) || !analysis::AnalyseStructure(model).loops.empty())
+      diagnostics.Emit(SourceSpan{}, DiagnosticId::AutoSolvedAsOde, solver->name, model.name);
+  }
 }
 
 std::optional<Algorithms> ChooseAlgorithms(const ir::Application& app, const RunOverrides& request,

@@ -52,8 +52,7 @@ std::optional<std::vector<ComponentCode>> CompileComponents(const ir::Program& p
         ok = false;
         continue;
       }
-      ComponentCode entry{std::make_shared<const runtime::CompiledModel>(std::move(*code)),
-                          analysed->model_class != analysis::ModelClass::Dae};
+      ComponentCode entry{std::make_shared<const runtime::CompiledModel>(std::move(*code))};
       found = cache.emplace(key, std::move(entry)).first;
     }
     compiled.push_back(found->second);

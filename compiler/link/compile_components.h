@@ -18,7 +18,6 @@ namespace cdpm::link {
 
 struct ComponentCode {
   std::shared_ptr<const runtime::CompiledModel> model;
-  bool ode_form_possible = false;  // an ODE, or an ODE with a loop that SolverType ODE solves inline
 };
 
 // One entry per component of the target, in order; nothing after reporting

@@ -105,8 +105,8 @@ class Linker {
 
   // --solver names an algorithm of a kind no component is solved as. The
   // remedy offered is one the run then accepts: SolverType DAE turns every
-  // model into residual form, SolverType ODE only models without algebraics
-  // or residual equations (an ODE whose loop made it a DAE under Auto).
+  // model into residual form, SolverType ODE solves every loop and index-1
+  // DAE inside the evaluation.
   bool CheckSolverIsUsed() {
     if (request_.solver.empty()) return true;
     const AlgorithmInfo* solver = runtime::AlgorithmCatalogue::Instance().Find(request_.solver);
@@ -115,14 +115,6 @@ class Linker {
     if (dae ? dae_used_ : ode_used_) return true;
     const char* article_kind = dae ? "a DAE" : "an ODE";
     const char* verb = request_.solver_type ? "use" : "add";
-    if (!dae) {
-      for (std::size_t i = 0; i < code_.size(); ++i) {
-        if (code_[i].ode_form_possible) continue;
-        diagnostics_.Emit(SourceSpan{}, DiagnosticId::SolverKindUnusedNeedsDae, solver->name,
-                          models_[target_.application.components[i].model].name);
-        return false;
-      }
-    }
     diagnostics_.Emit(SourceSpan{}, DiagnosticId::SolverKindUnused, solver->name, article_kind, article_kind, verb,
                       dae ? "DAE" : "ODE");
     return false;
@@ -222,7 +214,14 @@ class Linker {
     source = runtime::ResultColumn::Source::Unknown;
     switch (end.kind) {
       case ir::VarKind::State: name = model.states.at(end.index).name; break;
-      case ir::VarKind::Algebraic: name = model.algebraics.at(end.index).name; break;
+      case ir::VarKind::Algebraic:
+        name = model.algebraics.at(end.index).name;
+        // Solved as an ODE, a DAE computes its algebraics after its outputs in `out`.
+        if (!code.dae) {
+          names = &code.output_names;
+          source = runtime::ResultColumn::Source::Output;
+        }
+        break;
       case ir::VarKind::Output:
         name = model.defined.at(end.index).name;
         names = &code.output_names;

@@ -1,5 +1,6 @@
 #include "compiler/link/run_target.h"
 
+#include "compiler/link/algorithm_choice.h"
 #include "compiler/link/quoting.h"
 #include "compiler/sema/suggest.h"
 
@@ -78,6 +79,9 @@ std::optional<RunTarget> ChooseRunTarget(const ir::Program& program, const RunOv
       component.solver_type = *request.solver_type;
       component.solver_type_span = {};
     }
+  }
+  if (target) {
+    ResolveAutoSolverType(request, target->single_model, program.models, target->application.components, diagnostics);
   }
   return target;
 }

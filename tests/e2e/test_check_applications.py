@@ -23,9 +23,6 @@ STIFF = """model Stiff {
 }
 """
 refused = [
-    (STIFF + "application DaeAsOde {\n  component s : Stiff { SolverType = ODE; }\n}\n",
-     ["1:7: error: model 'Stiff' is a DAE and cannot be solved with SolverType ODE",
-      "7:25: note: the component sets SolverType = ODE here"]),
     (LAG + "application Forever {\n  StopTime = 1e300;\n  component l : Lag { }\n}\n",
      ["7:3: error: StopTime = 1e+300 s is 1e+303 TimeSteps of 0.001 s, more than the 9007199254740992 a run can count"]),
     (LAG + "application NotANumber {\n  component l : Lag { T = 0/0; }\n}\n",
@@ -41,6 +38,21 @@ for text, places in refused:
         for place in places:
             test.check(f"{case}:{place}" in run.stderr, f"{command}: says {place!r}: {run.stderr[-800:]!r}")
     os.unlink(case)
+
+# A DAE component with SolverType ODE: `check` and `run` both accept it; the
+# run solves z = x^3 inside each evaluation, so x.ddt = -x^3, x = 1/sqrt(1 + 2t).
+case = test.temporary_path(".cdpm")
+with open(case, "w") as handle:
+    handle.write(STIFF + "application DaeAsOde {\n  StopTime = 0.5;\n  component s : Stiff { SolverType = ODE; }\n}\n")
+run = test.run("check", case)
+test.check_code(run, 0, "check DaeAsOde")
+test.check("s: Stiff by RungeKutta4" in run.stdout, f"check DaeAsOde: the ODE algorithm: {run.stdout!r}")
+run = test.run("run", case, "--output-step", "0.5")
+if test.check_code(run, 0, "run DaeAsOde"):
+    test.check_close(run.results().column("s.x")[-1], 2 ** -0.5, 1e-9, "DaeAsOde: x(0.5)")
+    test.check_close(run.results().column("s.z")[-1], 2 ** -1.5, 1e-9, "DaeAsOde: z(0.5)")
+    test.check("DAE model 'Stiff' is solved as an ODE" in run.stderr, f"DaeAsOde: the note: {run.stderr!r}")
+os.unlink(case)
 
 # The whole file: every model and application.
 run = test.run("check", path, "--json")

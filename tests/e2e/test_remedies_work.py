@@ -18,7 +18,7 @@ def write_model(name, text):
     return path
 
 
-DAE = write_model("dae", """model M {
+DAE_TEXT = """model M {
   state x = 1;
   algebraic z = 0;
   equations {
@@ -26,8 +26,9 @@ DAE = write_model("dae", """model M {
     z.residual = z - x;
   }
 }
-""")
-LOOP = write_model("loop", """model M {
+"""
+DAE = write_model("dae", DAE_TEXT)
+LOOP_TEXT = """model M {
   state x = 1;
   var a;
   var b;
@@ -37,7 +38,8 @@ LOOP = write_model("loop", """model M {
     x.ddt = -a;
   }
 }
-""")
+"""
+LOOP = write_model("loop", LOOP_TEXT)
 DECAY = write_model("decay", """model M {
   state x = 1;
   equations { x.ddt = -x; }
@@ -83,17 +85,19 @@ def fixed_by_note(what, arguments, expected_code, pattern, apply):
 out = test.temporary_path(".csv")
 base = ["run", "--stop", "0.1", "-o", out]
 
-# A DAE given an ODE algorithm: a DAE algorithm is what works, not --solver-type ODE.
-arguments = base + [DAE, "--solver", "CvodeBDF"]
-fixed_by_note("DAE with --solver CvodeBDF", arguments, 2, r"use --solver (IDA)",
-              lambda m: replace_option(arguments, "--solver", m.group(1)))
-run = test.run(*arguments)
-test.check("--solver-type ODE" not in run.stderr, "a real DAE is not sent to --solver-type ODE")
+# A single model given an ODE algorithm under SolverType Auto takes the ODE
+# route (issue 16): a DAE's algebraic and a loop are solved inside each evaluation.
+for what, path in [("DAE", DAE), ("ODE with a loop", LOOP)]:
+    run = test.run(*base, path, "--solver", "CvodeBDF")
+    test.check_code(run, 0, f"{what} with --solver CvodeBDF")
+    test.check("is solved as an ODE, as with --solver-type ODE" in run.stderr, f"{what}: the note: {run.stderr!r}")
 
-# An ODE whose loop makes it a DAE under Auto: SolverType ODE does work.
-arguments = base + [LOOP, "--solver", "CvodeBDF"]
-fixed_by_note("ODE with a loop and --solver CvodeBDF", arguments, 2, r"add (--solver-type) (ODE)",
-              lambda m: arguments + [m.group(1), m.group(2)])
+# In an application, Auto keeps the DAE solver for them: SolverType ODE does work.
+for what, text in [("DAE", DAE_TEXT), ("ODE with a loop", LOOP_TEXT)]:
+    application = write_model("app_" + what.replace(" ", "_"), text + "application A {\n  component m : M { }\n}\n")
+    arguments = base + [application, "--solver", "CvodeBDF"]
+    fixed_by_note(f"application with a {what} and --solver CvodeBDF", arguments, 2, r"add (--solver-type) (ODE)",
+                  lambda m: arguments + [m.group(1), m.group(2)])
 
 # An ODE given a DAE algorithm: residual form works for every ODE.
 arguments = base + [DECAY, "--solver", "IDA"]

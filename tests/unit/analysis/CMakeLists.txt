@@ -4,6 +4,7 @@ add_executable(analysis_unit_tests
   linearity_test.cpp
   loops_test.cpp
   dae_test.cpp
+  dae_ode_form_test.cpp
   pendulum_test.cpp
   transform_test.cpp)
 target_link_libraries(analysis_unit_tests PRIVATE cdpm_options cdpm_analysis GTest::gtest_main GTest::gmock)

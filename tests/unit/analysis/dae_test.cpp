@@ -1,5 +1,6 @@
 // DAE structure: regular index-1 systems, structurally singular ones with
-// their over- and under-determined parts, index above 1, SolverType ODE.
+// their over- and under-determined parts, index above 1 (SolverType ODE on a
+// DAE: dae_ode_form_test.cpp).
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -111,21 +112,6 @@ TEST(Dae, CartesianPendulumHasIndexAboveOne) {
             "so it is a constraint on the states");
   EXPECT_EQ(LineOf(run->sources, error.notes[0].span), 6u);
   EXPECT_THAT(error.notes[1].message, ::testing::HasSubstr("time derivative"));
-}
-
-TEST(Dae, SolverTypeOdeOnADaeIsAnError) {
-  ModelBuilder b("Constrained");
-  std::uint32_t x = b.State("x");
-  b.StateResidual(x, b(Op::Add, b.ddt(x), b.x(x)));  // line 2
-  auto run = AnalyseModel(b, ir::SolverType::Ode);
-  EXPECT_FALSE(run->analysed);
-  ASSERT_EQ(run->diagnostics.diagnostics().size(), 1u);
-  const Diagnostic& error = run->diagnostics.diagnostics()[0];
-  EXPECT_EQ(error.message, "model 'Constrained' is a DAE and cannot be solved with SolverType ODE");
-  ASSERT_EQ(error.notes.size(), 2u);
-  EXPECT_EQ(error.notes[0].message, "this '.residual' equation makes it a DAE");
-  EXPECT_EQ(LineOf(run->sources, error.notes[0].span), 2u);
-  EXPECT_EQ(error.notes[1].message, "set SolverType = DAE or Auto (the default) to solve it with IDA");
 }
 
 TEST(Dae, DefinedValuesInALoopBecomeAlgebraicUnknowns) {

@@ -196,8 +196,14 @@ TEST(Pendulum, ResidualFormIsADaeOfIndexZeroWithoutLoopWarnings) {
   std::optional<AnalysedModel> analysed = Analyse(model, ir::SolverType::Dae, diagnostics);
   ASSERT_TRUE(analysed);
   EXPECT_EQ(analysed->residuals.size(), 4u);
-  EXPECT_FALSE(Analyse(model, ir::SolverType::Ode, diagnostics));
-  EXPECT_TRUE(diagnostics.has_errors());
+  // SolverType ODE solves the residual form's coupled accelerations as one linear block.
+  std::optional<AnalysedModel> as_ode = Analyse(model, ir::SolverType::Ode, diagnostics);
+  ASSERT_TRUE(as_ode);
+  EXPECT_FALSE(diagnostics.has_errors());
+  EXPECT_EQ(as_ode->form, EvaluationForm::Ode);
+  const EvaluationBlock& coupled = as_ode->blocks.at(as_ode->blocks.size() - 2);  // before tip_x
+  EXPECT_EQ(coupled.members, (std::vector<NodeRef>{{NodeRef::Kind::Derivative, dtheta}, {NodeRef::Kind::Derivative, dphi}}));
+  EXPECT_EQ(coupled.solve, LoopSolve::SymbolicElimination);
 }
 
 }  // namespace

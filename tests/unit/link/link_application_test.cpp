@@ -31,7 +31,7 @@ ComponentCode Code(const std::string& name) {
   model->unknown_count = 1;
   model->input_count = 1;
   model->output_count = 1;
-  return {model, true};
+  return {model};
 }
 
 class LinkTest : public ::testing::Test {
