@@ -14,7 +14,8 @@ add_library(cdpm_analysis
   node_names.cpp
   pantelides.cpp
   residual_form.cpp
+  start_values.cpp
   strongly_connected.cpp
   structure.cpp)
-target_link_libraries(cdpm_analysis PUBLIC cdpm_options cdpm_ir cdpm_symbolic cdpm_diagnostics)
+target_link_libraries(cdpm_analysis PUBLIC cdpm_options cdpm_ir cdpm_symbolic cdpm_diagnostics cdpm_runtime_model)
 cdpm_stage_headers(cdpm_analysis compiler/analysis)

@@ -9,7 +9,9 @@
 #include "compiler/analysis/matching.h"
 #include "compiler/analysis/node_names.h"
 #include "compiler/analysis/pantelides.h"
+#include "compiler/analysis/start_values.h"
 #include "compiler/symbolic/differentiate.h"
+#include "runtime/model/state_choice.h"
 
 namespace cdpm::analysis {
 namespace {
@@ -345,11 +347,14 @@ class Reducer {
                              graph.Leaf(ir::Op::State, state_of_variable_[v])),
                   UnknownVariable(working_, system_.unknowns[graph_.unknown_of_variable[v]]).span);
     }
-    for (std::uint32_t s = 0; s < selection_.sets.size(); ++s) BuildStateSet(engine, s);
+    std::vector<std::uint32_t> explicit_order;
+    for (const EvaluationBlock& block : system_.explicit_blocks) explicit_order.push_back(block.members[0].index);
+    StartValues start(model, explicit_order);
+    for (std::uint32_t s = 0; s < selection_.sets.size(); ++s) BuildStateSet(engine, start, s);
   }
 
   // s_i = sum_j A_ij value(c_j) and s_i' = sum_j A_ij c_j, and the outputs the run chooses by.
-  void BuildStateSet(symbolic::Engine& engine, std::uint32_t s) {
+  void BuildStateSet(symbolic::Engine& engine, StartValues& start, std::uint32_t s) {
     ir::ResolvedModel& model = reduction_.model;
     ir::ExprGraph& graph = engine.graph();
     const DerivativeSet& set = selection_.sets[s];
@@ -369,17 +374,24 @@ class Reducer {
       derivatives.push_back(ReducedLeaf(graph, c));
     }
     for (std::uint32_t e : set.equations) info.constraint_names.push_back(EquationName(e));
-    // The default choice, before the run chooses: the first candidates of lowest preference.
-    std::vector<std::uint32_t> by_preference(n);
-    for (std::uint32_t j = 0; j < n; ++j) by_preference[j] = j;
-    std::stable_sort(by_preference.begin(), by_preference.end(), [&](std::uint32_t a, std::uint32_t b) {
-      return info.dummy_preference[a] < info.dummy_preference[b];
-    });
+    // G, and the choice of states at the start values: the model's own A,
+    // which the run starts from and then chooses again with the real values.
+    std::vector<ir::ExprId> jacobian;
+    std::vector<double> jacobian_at_start;
+    for (std::uint32_t e : set.equations) {
+      for (std::size_t j = 0; j < n; ++j) {
+        jacobian.push_back(engine.Derivative(reduced_expression_[e], derivatives[j]));
+        jacobian_at_start.push_back(start.Value(jacobian.back()));
+      }
+    }
+    runtime::StateChoice choice =
+        runtime::ChooseStates(jacobian_at_start, set.equations.size(), n, info.dummy_preference);
+    for (std::size_t i = 0; i < k; ++i) model.states[info.states[i]].start = StartOf(graph, values[choice.states[i]]);
     for (std::size_t i = 0; i < k; ++i) {
       ir::ExprId value_sum = engine.Zero(), derivative_sum = engine.Zero();
       for (std::size_t j = 0; j < n; ++j) {
         std::uint32_t input = AddInput(prefix + ".A[" + std::to_string(i) + "," + std::to_string(j) + "]",
-                                       by_preference[i] == j ? 1.0 : 0.0, engine);
+                                       choice.states[i] == j ? 1.0 : 0.0, engine);
         info.selection_inputs.push_back(input);
         ir::ExprId a = graph.Leaf(ir::Op::Input, input);
         value_sum = engine.Add(value_sum, engine.Mul(a, values[j]));
@@ -395,11 +407,25 @@ class Reducer {
     }
     for (std::size_t r = 0; r < set.equations.size(); ++r) {
       for (std::size_t j = 0; j < n; ++j) {
-        ir::ExprId entry = engine.Derivative(reduced_expression_[set.equations[r]], derivatives[j]);
-        info.jacobian_outputs.push_back(
-            AddOutput(prefix + ".G[" + std::to_string(r) + "," + std::to_string(j) + "]", entry));
+        info.jacobian_outputs.push_back(AddOutput(prefix + ".G[" + std::to_string(r) + "," + std::to_string(j) + "]",
+                                                  jacobian[r * n + j]));
       }
     }
+  }
+
+  // The start value of the unknown a reduced leaf stands for.
+  ir::ExprId StartOf(const ir::ExprGraph& graph, ir::ExprId leaf) const {
+    const ir::Node& node = graph.node(leaf);
+    const ir::ResolvedModel& model = reduction_.model;
+    switch (node.op) {
+      case ir::Op::State: return model.states[node.index].start;
+      case ir::Op::Derivative: return model.states[node.index].ddt_guess;
+      case ir::Op::Algebraic: return model.algebraics[node.index].start;
+      case ir::Op::Constant: case ir::Op::Time: case ir::Op::Parameter: case ir::Op::Input: case ir::Op::Defined:
+#include "compiler/ir/operation_cases.inc"
+        break;
+    }
+    return ir::kNoExpr;
   }
 
   // Each residual equation belongs to one unknown (a state through its

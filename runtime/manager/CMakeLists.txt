@@ -2,7 +2,6 @@ add_library(cdpm_manager
   realtime_pacer.cpp
   run_statistics.cpp
   simulator_manager.cpp
-  state_choice.cpp
   state_selection.cpp
   time_grid.cpp)
 target_link_libraries(cdpm_manager PUBLIC cdpm_options cdpm_refusal cdpm_integrators cdpm_runtime_model fmt::fmt)

@@ -7,7 +7,7 @@
 
 #include "cdpm/check.h"
 #include "runtime/integrators/solver_failure.h"
-#include "runtime/manager/state_choice.h"
+#include "runtime/model/state_choice.h"
 
 namespace cdpm::runtime {
 

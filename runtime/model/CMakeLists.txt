@@ -1,3 +1,3 @@
-add_library(cdpm_runtime_model compiled_model.cpp model_instance.cpp)
+add_library(cdpm_runtime_model compiled_model.cpp model_instance.cpp state_choice.cpp)
 target_link_libraries(cdpm_runtime_model PUBLIC cdpm_options)
 cdpm_stage_headers(cdpm_runtime_model runtime/model)

@@ -1,6 +1,6 @@
 // ChooseStates and ChoiceQuality on matrices whose answers are worked out by hand.
 
-#include "runtime/manager/state_choice.h"
+#include "runtime/model/state_choice.h"
 
 #include <gtest/gtest.h>
 

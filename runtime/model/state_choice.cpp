@@ -1,4 +1,4 @@
-#include "runtime/manager/state_choice.h"
+#include "runtime/model/state_choice.h"
 
 #include <algorithm>
 #include <cmath>
