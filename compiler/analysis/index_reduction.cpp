@@ -402,6 +402,12 @@ class Reducer {
       AddResidual(engine.Sub(graph.Leaf(ir::Op::Derivative, info.states[i]), derivative_sum), model.span);
     }
     for (std::size_t j = 0; j < n; ++j) {
+      std::uint32_t integral = graph_.integral_of_variable[set.candidates[j]];
+      // A state's start value is the user's to keep; an algebraic's is a guess.
+      bool state = system_.unknowns[graph_.unknown_of_variable[integral]].differential();
+      ir::ExprId given = graph_.order_of_variable[integral] == 0 && state ? StartOf(graph, values[j]) : ir::kNoExpr;
+      info.start_outputs.push_back(given == ir::kNoExpr ? UINT32_MAX
+                                                        : AddOutput(prefix + ".start[" + std::to_string(j) + "]", given));
       info.value_outputs.push_back(AddOutput(prefix + ".value[" + std::to_string(j) + "]", values[j]));
       info.derivative_outputs.push_back(AddOutput(prefix + ".derivative[" + std::to_string(j) + "]", derivatives[j]));
     }

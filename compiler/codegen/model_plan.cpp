@@ -261,6 +261,10 @@ void Planner::DescribeStateSets() {
     described.jacobian_outputs = positions(set.jacobian_outputs, output_of_defined_);
     described.selection_inputs = set.selection_inputs;
     described.dummy_preference = set.dummy_preference;
+    for (std::uint32_t start : set.start_outputs) {
+      described.start_outputs.push_back(start == UINT32_MAX ? runtime::kNoStart
+                                                            : static_cast<std::uint32_t>(output_of_defined_.at(start)));
+    }
     plan_.shell.state_sets.push_back(std::move(described));
   }
 }

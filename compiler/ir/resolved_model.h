@@ -59,6 +59,7 @@ struct StateSetInfo {
   std::vector<std::uint32_t> states;  // into states
   std::vector<std::uint32_t> value_outputs, derivative_outputs, jacobian_outputs;  // into defined
   std::vector<std::uint32_t> selection_inputs;  // into inputs, row-major k x n
+  std::vector<std::uint32_t> start_outputs;     // into defined: a candidate's given start value, or UINT32_MAX
   std::vector<int> dummy_preference;            // higher: rather a dummy
 };
 

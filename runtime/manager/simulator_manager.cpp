@@ -238,6 +238,19 @@ bool SimulatorManager::StartStateSelection(RunOutcome& outcome) {
   return true;
 }
 
+bool SimulatorManager::CheckStartValues(RunOutcome& outcome) {
+  for (const std::unique_ptr<Component>& component : components_) {
+    if (!component->state_selection) continue;
+    const Status status = component->state_selection->CheckStarts(*component->instance, *component->info, 0.0);
+    if (!status.ok()) {
+      outcome.end = RunEnd::SolverFailed;
+      outcome.failure = status.failure();
+      return false;
+    }
+  }
+  return true;
+}
+
 bool SimulatorManager::InitializeIntegrators(RunOutcome& outcome) {
   const StepLimits limits = Limits();
   for (const std::unique_ptr<Component>& component : components_) {
@@ -427,6 +440,7 @@ RunOutcome SimulatorManager::Run() {
   if (!InitializeIntegrators(outcome)) return Finish(outcome);
   for (const std::unique_ptr<Component>& component : components_) component->outputs_current = false;
   if (!UpdateOutputs(0, true, outcome)) return Finish(outcome);
+  if (!CheckStartValues(outcome)) return Finish(outcome);
   Exchange();
   if (!Record(0, outcome)) return Finish(outcome);
 

@@ -108,6 +108,7 @@ class SimulatorManager {
   StepLimits Limits() const;
   MaybeRefusal CheckMinTimeSteps() const;
   bool StartStateSelection(RunOutcome& outcome);
+  bool CheckStartValues(RunOutcome& outcome);  // after the consistent start: given starts kept
   bool InitializeIntegrators(RunOutcome& outcome);
   bool ReviewStateSelection(double t, RunOutcome& outcome);
   std::size_t ShortestStepper() const;

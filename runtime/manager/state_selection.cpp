@@ -1,5 +1,6 @@
 #include "runtime/manager/state_selection.h"
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 
@@ -102,6 +103,37 @@ Status StateSelection::Review(ModelInstance& component, const AlgorithmInfo& alg
     if (Status applied = Apply(component, algorithm, t, i, choice.states); !applied.ok()) return applied;
     chosen_dummies_[i] = choice.dummies;
     ++switched_sets;
+  }
+  return Status::Ok();
+}
+
+Status StateSelection::CheckStarts(const ModelInstance& component, const AlgorithmInfo& algorithm, double t) const {
+  const std::vector<StateSet>& sets = model_->state_sets;
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    const StateSet& set = sets[i];
+    std::string changed;
+    for (std::size_t j = 0; j < set.candidate_count(); ++j) {
+      if (set.start_outputs.empty() || set.start_outputs[j] == kNoStart) continue;
+      const double given = component.out[set.start_outputs[j]];
+      const double value = component.out[set.value_outputs[j]];
+      if (std::abs(value - given) <= kStartTolerance * (1 + std::abs(given))) continue;
+      changed += fmt::format("{}'{}' was given {:.10g} but is {:.10g}", changed.empty() ? "" : ", ",
+                             set.candidate_names[j], given, value);
+    }
+    if (changed.empty()) continue;
+    std::vector<std::string> states;
+    for (std::size_t j = 0; j < set.candidate_count(); ++j) {
+      const std::vector<std::size_t>& dummies = chosen_dummies_[i];
+      if (std::find(dummies.begin(), dummies.end(), j) == dummies.end()) states.push_back(set.candidate_names[j]);
+    }
+    return Failure(algorithm, t,
+                   fmt::format("the start values{} contradict the constraints {}: {}, so that the constraints hold "
+                               "with the state{} {} kept",
+                               who_.empty() ? "" : " of " + who_, Quoted(set.constraint_names), changed,
+                               states.size() == 1 ? "" : "s", Quoted(states)),
+                   fmt::format("give start values that satisfy the constraints, or give one only to {} of {} and "
+                               "let the others be computed",
+                               set.state_count(), Quoted(set.candidate_names)));
   }
   return Status::Ok();
 }

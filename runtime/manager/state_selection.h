@@ -40,6 +40,9 @@ namespace cdpm::runtime {
 // against 1.9e-6 with 0.5, RungeKutta4 at TimeStep 1e-3 7.8e-6 against 9e-9).
 inline constexpr double kSwitchFraction = 0.5;
 
+// A consistent start keeps a given start value to this relative tolerance.
+inline constexpr double kStartTolerance = 1e-6;
+
 class StateSelection {
  public:
   // Checks that every set fits the model; `who` is "component 'c'", or empty for a single model.
@@ -54,6 +57,10 @@ class StateSelection {
   // at t: switches the sets whose choice has degraded, counted in
   // `switched_sets`; when any did, the integrator must Restart at t.
   Status Review(ModelInstance& component, const AlgorithmInfo& algorithm, double t, std::size_t& switched_sets);
+  // Once the start is consistent (outputs current): every candidate the user
+  // gave a start value still has it, or the start values contradict the
+  // constraints, which is an error naming them.
+  Status CheckStarts(const ModelInstance& component, const AlgorithmInfo& algorithm, double t) const;
 
  private:
   // Writes `states` of set `index` into the component: A, y (and yp).

@@ -57,6 +57,8 @@ struct ResultColumn {
 // values before the first step (runtime/manager/state_selection.h), so with
 // the model's own A singular there, an ODE form must still fill G and the
 // candidates' values (from their start guesses), returning its status.
+inline constexpr std::uint32_t kNoStart = UINT32_MAX;
+
 struct StateSet {
   std::vector<std::string> candidate_names;  // "x", "y"
   std::vector<std::string> constraint_names;  // the m rows: "lam.residual", "d/dt lam.residual"
@@ -66,6 +68,9 @@ struct StateSet {
   std::vector<std::uint32_t> derivative_outputs;  // out positions of c_j's time derivatives (n)
   std::vector<std::uint32_t> jacobian_outputs;    // out positions of G, row-major (m x n)
   std::vector<std::uint32_t> selection_inputs;    // u positions of A, row-major (k x n)
+  // out positions of the start values the user gave the candidates (kNoStart
+  // where none): once the start is consistent, a dummy must still have it.
+  std::vector<std::uint32_t> start_outputs;  // n
   // Higher is a better dummy: prefer it as a dummy where pivots are comparable.
   std::vector<int> dummy_preference;  // n
   std::size_t state_count() const { return state_unknowns.size(); }
