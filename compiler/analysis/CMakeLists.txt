@@ -1,5 +1,6 @@
 add_library(cdpm_analysis
   analyse.cpp
+  start_guesses.cpp
   dae_check.cpp
   dependency_graph.cpp
   explain_loops.cpp

@@ -5,6 +5,7 @@
 #include "compiler/analysis/loop_report.h"
 #include "compiler/analysis/node_names.h"
 #include "compiler/analysis/residual_form.h"
+#include "compiler/analysis/start_guesses.h"
 #include "compiler/analysis/structure.h"
 
 namespace cdpm::analysis {
@@ -48,9 +49,11 @@ Examined Examine(ir::ResolvedModel& working, DiagnosticEngine& diagnostics) {
     for (const AlgebraicLoop& loop : examined.structure.loops) {
       ReportLoop(working, examined.structure.graph, loop, diagnostics);
     }
+    WarnUnusedStartGuesses(working, examined.structure.loops, diagnostics);
     return examined;
   }
   examined.residual_system = BuildResidualSystem(working);
+  WarnUnusedStartGuesses(working, examined.residual_system->promoted_loops, diagnostics);
   examined.structural_index = CheckDaeStructure(working, *examined.residual_system, diagnostics);
   return examined;
 }
@@ -150,6 +153,7 @@ CheckResult Check(const ir::ResolvedModel& model, DiagnosticEngine& diagnostics)
   }
   ModelStructure structure = AnalyseStructure(model);
   for (const AlgebraicLoop& loop : structure.loops) ReportLoop(model, structure.graph, loop, diagnostics);
+  WarnUnusedStartGuesses(model, structure.loops, diagnostics);
   result.model_class = structure.model_class;
   result.loops = std::move(structure.loops);
   return result;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <optional>
 #include "cdpm/check.h"
 #include <unordered_map>
@@ -24,9 +25,27 @@ namespace {
 // Chunk arguments, in order. kWork is the instance's work memory (work_layout.h).
 enum Argument : unsigned { kTime, kY, kYp, kP, kU, kF, kOut, kScratch, kJac, kCj, kPreset, kWork, kArgumentCount };
 
+// Newton on a nonlinear loop F(x) = x - h(x) = 0 (docs/solvers.md, "Algebraic
+// loops"). At most this many accepted steps: from a good guess (the previous
+// solution) it takes 2 to 4, so 50 means the iteration is lost.
 constexpr int kNewtonIterations = 50;
+// Converged when every full step is below kNewtonRelativeTolerance * |x| +
+// kNewtonAbsoluteTolerance: 1e-10 relative is four orders tighter than the
+// tightest tolerance an integrator is usually given (1e-6..1e-8), so the loop
+// adds no error of its own; the absolute part only stops a member at 0 from
+// asking for relative accuracy of nothing.
 constexpr double kNewtonRelativeTolerance = 1e-10;
 constexpr double kNewtonAbsoluteTolerance = 1e-13;
+// The line search: a step of length lambda (1 first) is accepted when
+// ||F||^2 falls by at least the Armijo fraction of what the linear model
+// predicts, ||F(x + lambda d)||^2 <= (1 - 2 kArmijo lambda) ||F(x)||^2
+// (kArmijo 1e-4, as Dennis and Schnabel advise: almost any decrease will do);
+// otherwise lambda halves, at most kLineSearchHalvings times (lambda >= 2^-20,
+// about 1e-6), after which ||F|| cannot be reduced along Newton's direction
+// and the solve fails. A NaN or infinite residual (exp overflowing on an
+// overshoot) is never a decrease, so it halves too.
+constexpr double kArmijo = 1e-4;
+constexpr int kLineSearchHalvings = 20;
 // Runs of at least this many preset-guarded constant starts become one loop
 // over tables instead of a branch each, which keeps huge models' CFGs small.
 constexpr std::size_t kTableRunLength = 4;
@@ -41,6 +60,7 @@ unsigned ArgumentOf(Buffer buffer) {
     case Buffer::Out: return kOut;
     case Buffer::Scratch: return kScratch;
     case Buffer::Jac: return kJac;
+    case Buffer::Work: return kWork;
   }
   return kY;
 }
@@ -92,6 +112,14 @@ class ModuleEmitter {
   void EmitAssignment(const Assignment& assignment);
   llvm::Value* WithCjTerm(const Assignment& assignment, llvm::Value* value, llvm::Value* cj_term);
   void EmitLoop(const LoopSolve& loop);
+  void EmitEliminationLoop(const LoopSolve& loop);
+  void EmitLinearLoop(const LoopSolve& loop);
+  void EmitNewtonLoop(const LoopSolve& loop);
+  llvm::BasicBlock* NewtonFailure(const LoopSolve& loop, llvm::Value* accepted_x, llvm::Value* accepted_f,
+                                  llvm::Value* iteration, int status, bool stalled);
+  void EmitLoopSystem(const LoopSolve& loop, llvm::Value* vector, llvm::Value* matrix);
+  void EmitSolve(std::size_t n, std::uint32_t columns, llvm::Value* matrix, llvm::Value* vector,
+                 llvm::BasicBlock* singular);
   void EmitRepetition(const Repetition& repetition);
   std::unordered_map<ExprId, bool> MovingValues(const Repetition& repetition) const;
   void HoistInvariants(const Repetition& repetition, const std::unordered_map<ExprId, bool>& moves);
@@ -358,97 +386,203 @@ llvm::Value* ModuleEmitter::WithCjTerm(const Assignment& assignment, llvm::Value
 }
 
 void ModuleEmitter::EmitLoop(const LoopSolve& loop) {
-  using Mode = LoopSolve::Mode;
-  const std::size_t values = loop.members.size();  // n for each of loop.columns right-hand sides
-  const std::size_t n = values / loop.columns;
-  llvm::Type* d = Double();
-  llvm::Value* zero = llvm::ConstantFP::get(d, 0.0);
-  if (loop.mode == Mode::Elimination) {
-    llvm::BasicBlock* solvable = llvm::BasicBlock::Create(context_, "solvable", function_);
-    b_.CreateCondBr(b_.CreateFCmpOEQ(AsDouble(Emit(loop.determinant)), zero), ReturnBlock(runtime::kModelSingularLoop),
-                    solvable);
-    b_.SetInsertPoint(solvable);
-    std::vector<llvm::Value*> values;
-    for (ExprId solution : loop.solutions) values.push_back(AsDouble(Emit(solution)));
-    for (std::size_t i = 0; i < n; ++i) b_.CreateStore(values[i], Pointer(loop.members[i]));
-    cache_.clear();
-    return;
+  switch (loop.mode) {
+    case LoopSolve::Mode::Elimination: EmitEliminationLoop(loop); return;
+    case LoopSolve::Mode::Linear: EmitLinearLoop(loop); return;
+    case LoopSolve::Mode::Newton: EmitNewtonLoop(loop); return;
   }
-  llvm::Value* vector = EntryAlloca(d, values);
-  llvm::Value* matrix = EntryAlloca(d, n * n);
-  // Newton starts from the loop's last solution, kept in the instance's work memory.
-  const bool has_guess = loop.mode == Mode::Newton;
-  auto guess_at = [&](std::size_t i) {
-    return b_.CreateConstInBoundsGEP1_64(d, function_->getArg(kWork), work_layout_.guess_offset.at(loop.id) + i);
-  };
-  if (has_guess) {
-    for (std::size_t i = 0; i < n; ++i) b_.CreateStore(b_.CreateLoad(d, guess_at(i)), Pointer(loop.members[i]));
-  }
+}
+
+void ModuleEmitter::EmitEliminationLoop(const LoopSolve& loop) {
+  llvm::Value* zero = llvm::ConstantFP::get(Double(), 0.0);
+  llvm::BasicBlock* solvable = llvm::BasicBlock::Create(context_, "solvable", function_);
+  b_.CreateCondBr(b_.CreateFCmpOEQ(AsDouble(Emit(loop.determinant)), zero), ReturnBlock(runtime::kModelSingularLoop),
+                  solvable);
+  b_.SetInsertPoint(solvable);
+  std::vector<llvm::Value*> values;
+  for (ExprId solution : loop.solutions) values.push_back(AsDouble(Emit(solution)));
+  for (std::size_t i = 0; i < loop.members.size(); ++i) b_.CreateStore(values[i], Pointer(loop.members[i]));
   cache_.clear();
-  llvm::BasicBlock* before = b_.GetInsertBlock();
-  llvm::BasicBlock* body = llvm::BasicBlock::Create(context_, "loop_solve", function_);
-  llvm::BasicBlock* done = llvm::BasicBlock::Create(context_, "loop_solved", function_);
-  b_.CreateBr(body);
-  b_.SetInsertPoint(body);
-  llvm::PHINode* iteration = nullptr;
-  if (loop.mode == Mode::Newton) {
-    iteration = b_.CreatePHI(b_.getInt32Ty(), 2);
-    iteration->addIncoming(b_.getInt32(0), before);
-  }
-  for (std::size_t i = 0; i < values; ++i)
+}
+
+// vector and matrix (row-major) at the members' current values.
+void ModuleEmitter::EmitLoopSystem(const LoopSolve& loop, llvm::Value* vector, llvm::Value* matrix) {
+  llvm::Type* d = Double();
+  for (std::size_t i = 0; i < loop.vector.size(); ++i)
     b_.CreateStore(AsDouble(Emit(loop.vector[i])), b_.CreateConstInBoundsGEP1_64(d, vector, i));
-  for (std::size_t k = 0; k < n * n; ++k)
+  for (std::size_t k = 0; k < loop.matrix.size(); ++k)
     b_.CreateStore(AsDouble(Emit(loop.matrix[k])), b_.CreateConstInBoundsGEP1_64(d, matrix, k));
+}
+
+// vector = matrix^-1 vector for each of `columns` right-hand sides of n
+// entries; branches to `singular` when the matrix is.
+void ModuleEmitter::EmitSolve(std::size_t n, std::uint32_t columns, llvm::Value* matrix, llvm::Value* vector,
+                              llvm::BasicBlock* singular) {
+  llvm::Type* d = Double();
   if (n == 1) {
     // One member: the solve is a division.
     llvm::Value* slope = b_.CreateLoad(d, matrix);
     llvm::BasicBlock* divide = llvm::BasicBlock::Create(context_, "divide", function_);
-    b_.CreateCondBr(b_.CreateFCmpOEQ(slope, zero), ReturnBlock(runtime::kModelSingularLoop), divide);
+    b_.CreateCondBr(b_.CreateFCmpOEQ(slope, llvm::ConstantFP::get(d, 0.0)), singular, divide);
     b_.SetInsertPoint(divide);
-    for (std::size_t i = 0; i < values; ++i) {
+    for (std::size_t i = 0; i < columns; ++i) {
       llvm::Value* entry = b_.CreateConstInBoundsGEP1_64(d, vector, i);
       b_.CreateStore(b_.CreateFDiv(b_.CreateLoad(d, entry), slope), entry);
     }
-  } else {
-    llvm::FunctionCallee solve = module_->getOrInsertFunction(
-        kDenseSolveSymbol, llvm::FunctionType::get(b_.getInt32Ty(),
-                                                   {b_.getInt32Ty(), b_.getInt32Ty(), DoublePointer(), DoublePointer()}, false));
-    llvm::Value* status = b_.CreateCall(
-        solve, {b_.getInt32(static_cast<std::uint32_t>(n)), b_.getInt32(loop.columns), matrix, vector});
-    llvm::BasicBlock* solved = llvm::BasicBlock::Create(context_, "factored", function_);
-    b_.CreateCondBr(b_.CreateICmpNE(status, b_.getInt32(0)), ReturnBlock(runtime::kModelSingularLoop), solved);
-    b_.SetInsertPoint(solved);
+    return;
   }
-  llvm::Value* converged = b_.getTrue();
-  for (std::size_t i = 0; i < values; ++i) {
-    llvm::Value* member = Pointer(loop.members[i]);
-    llvm::Value* solution = b_.CreateLoad(d, b_.CreateConstInBoundsGEP1_64(d, vector, i));
-    if (loop.mode == Mode::Linear) {
-      b_.CreateStore(solution, member);
-      continue;
-    }
-    llvm::Value* next = b_.CreateFSub(b_.CreateLoad(d, member), solution);
-    b_.CreateStore(next, member);
-    llvm::Value* bound = b_.CreateFAdd(
-        b_.CreateFMul(llvm::ConstantFP::get(d, kNewtonRelativeTolerance), b_.CreateUnaryIntrinsic(llvm::Intrinsic::fabs, next)),
-        llvm::ConstantFP::get(d, kNewtonAbsoluteTolerance));
-    converged = b_.CreateAnd(converged, b_.CreateFCmpOLE(b_.CreateUnaryIntrinsic(llvm::Intrinsic::fabs, solution), bound));
-  }
-  if (loop.mode == Mode::Linear) {
-    b_.CreateBr(done);
-  } else {
-    llvm::Value* next_iteration = b_.CreateAdd(iteration, b_.getInt32(1));
-    llvm::BasicBlock* again = llvm::BasicBlock::Create(context_, "again", function_);
-    b_.CreateCondBr(converged, done, again);
-    b_.SetInsertPoint(again);
-    b_.CreateCondBr(b_.CreateICmpSLT(next_iteration, b_.getInt32(kNewtonIterations)), body,
-                    ReturnBlock(runtime::kModelLoopSolveFailed));
-    iteration->addIncoming(next_iteration, again);
-  }
-  b_.SetInsertPoint(done);
-  if (has_guess)
-    for (std::size_t i = 0; i < n; ++i) b_.CreateStore(b_.CreateLoad(d, Pointer(loop.members[i])), guess_at(i));
+  llvm::FunctionCallee solve = module_->getOrInsertFunction(
+      kDenseSolveSymbol, llvm::FunctionType::get(b_.getInt32Ty(),
+                                                 {b_.getInt32Ty(), b_.getInt32Ty(), DoublePointer(), DoublePointer()}, false));
+  llvm::Value* status = b_.CreateCall(solve, {b_.getInt32(static_cast<std::uint32_t>(n)), b_.getInt32(columns), matrix, vector});
+  llvm::BasicBlock* solved = llvm::BasicBlock::Create(context_, "factored", function_);
+  b_.CreateCondBr(b_.CreateICmpNE(status, b_.getInt32(0)), singular, solved);
+  b_.SetInsertPoint(solved);
+}
+
+void ModuleEmitter::EmitLinearLoop(const LoopSolve& loop) {
+  const std::size_t values = loop.members.size();  // n for each of loop.columns right-hand sides
+  const std::size_t n = values / loop.columns;
+  llvm::Type* d = Double();
+  llvm::Value* vector = EntryAlloca(d, values);
+  llvm::Value* matrix = EntryAlloca(d, n * n);
   cache_.clear();
+  EmitLoopSystem(loop, vector, matrix);
+  EmitSolve(n, loop.columns, matrix, vector, ReturnBlock(runtime::kModelSingularLoop));
+  for (std::size_t i = 0; i < values; ++i)
+    b_.CreateStore(b_.CreateLoad(d, b_.CreateConstInBoundsGEP1_64(d, vector, i)), Pointer(loop.members[i]));
+  cache_.clear();
+}
+
+// Damped Newton with a backtracking line search (the constants above). The
+// Armijo test of a step is made where the next iteration evaluates the
+// residuals and the matrix anyway, so an undamped iteration costs what plain
+// Newton does; a rejected step goes back to the last accepted point with half
+// the step. Starts from the loop's guess in the work memory (its last
+// solution; initialize sets the members' `start` values), stores the solution
+// there, and on failure writes the report of work_layout.h.
+void ModuleEmitter::EmitNewtonLoop(const LoopSolve& loop) {
+  const std::size_t n = loop.members.size();
+  llvm::Type* d = Double();
+  llvm::Type* i32 = b_.getInt32Ty();
+  llvm::Value* vector = EntryAlloca(d, n);
+  llvm::Value* matrix = EntryAlloca(d, n * n);
+  llvm::Value* accepted_x = EntryAlloca(d, n);  // the last accepted iterate
+  llvm::Value* accepted_f = EntryAlloca(d, n);  // its residuals
+  llvm::Value* step = EntryAlloca(d, n);        // the full Newton step from there
+  llvm::Value* norm_at_accepted = EntryAlloca(d, 1);
+  llvm::Value* lambda = EntryAlloca(d, 1);
+  llvm::Value* halvings = EntryAlloca(i32, 1);
+  llvm::Value* iteration = EntryAlloca(i32, 1);
+  auto at = [&](llvm::Value* array, std::size_t i) { return b_.CreateConstInBoundsGEP1_64(d, array, i); };
+  auto constant = [&](double value) { return llvm::ConstantFP::get(d, value); };
+  auto guess_at = [&](std::size_t i) {
+    return b_.CreateConstInBoundsGEP1_64(d, function_->getArg(kWork), loop.guess_offset + i);
+  };
+  for (std::size_t i = 0; i < n; ++i) b_.CreateStore(b_.CreateLoad(d, guess_at(i)), Pointer(loop.members[i]));
+  b_.CreateStore(b_.getInt32(0), iteration);
+  b_.CreateStore(b_.getInt32(0), halvings);
+  b_.CreateStore(constant(1.0), lambda);
+  b_.CreateStore(constant(0.0), norm_at_accepted);
+
+  llvm::BasicBlock* body = llvm::BasicBlock::Create(context_, "newton", function_);
+  llvm::BasicBlock* accept = llvm::BasicBlock::Create(context_, "newton_accept", function_);
+  llvm::BasicBlock* backtrack = llvm::BasicBlock::Create(context_, "newton_backtrack", function_);
+  llvm::BasicBlock* halve = llvm::BasicBlock::Create(context_, "newton_halve", function_);
+  llvm::BasicBlock* solve = llvm::BasicBlock::Create(context_, "newton_solve", function_);
+  llvm::BasicBlock* again = llvm::BasicBlock::Create(context_, "newton_again", function_);
+  llvm::BasicBlock* done = llvm::BasicBlock::Create(context_, "newton_solved", function_);
+  llvm::BasicBlock* failed = NewtonFailure(loop, accepted_x, accepted_f, iteration, runtime::kModelLoopSolveFailed, false);
+  llvm::BasicBlock* stalled = NewtonFailure(loop, accepted_x, accepted_f, iteration, runtime::kModelLoopSolveFailed, true);
+  llvm::BasicBlock* singular = NewtonFailure(loop, accepted_x, accepted_f, iteration, runtime::kModelSingularLoop, false);
+  b_.CreateBr(body);
+
+  // Residuals and matrix at the members; the first point is always accepted.
+  b_.SetInsertPoint(body);
+  cache_.clear();
+  EmitLoopSystem(loop, vector, matrix);
+  llvm::Value* norm = constant(0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    llvm::Value* residual = b_.CreateLoad(d, at(vector, i));
+    norm = b_.CreateFAdd(norm, b_.CreateFMul(residual, residual));
+  }
+  llvm::Value* predicted = b_.CreateFMul(
+      b_.CreateFSub(constant(1.0), b_.CreateFMul(constant(2 * kArmijo), b_.CreateLoad(d, lambda))),
+      b_.CreateLoad(d, norm_at_accepted));
+  llvm::Value* first = b_.CreateICmpEQ(b_.CreateLoad(i32, iteration), b_.getInt32(0));
+  b_.CreateCondBr(b_.CreateOr(first, b_.CreateFCmpOLE(norm, predicted)), accept, backtrack);
+
+  // Not enough decrease: half the step from the accepted point, a bounded number of times.
+  b_.SetInsertPoint(backtrack);
+  llvm::Value* halved = b_.CreateAdd(b_.CreateLoad(i32, halvings), b_.getInt32(1));
+  b_.CreateStore(halved, halvings);
+  b_.CreateCondBr(b_.CreateICmpSGT(halved, b_.getInt32(kLineSearchHalvings)), stalled, halve);
+  b_.SetInsertPoint(halve);
+  llvm::Value* shorter = b_.CreateFMul(b_.CreateLoad(d, lambda), constant(0.5));
+  b_.CreateStore(shorter, lambda);
+  for (std::size_t i = 0; i < n; ++i)
+    b_.CreateStore(b_.CreateFSub(b_.CreateLoad(d, at(accepted_x, i)), b_.CreateFMul(shorter, b_.CreateLoad(d, at(step, i)))),
+                   Pointer(loop.members[i]));
+  b_.CreateBr(body);
+
+  // Accepted: remember the point, then fail on a non-finite start or take the full Newton step.
+  b_.SetInsertPoint(accept);
+  for (std::size_t i = 0; i < n; ++i) {
+    b_.CreateStore(b_.CreateLoad(d, Pointer(loop.members[i])), at(accepted_x, i));
+    b_.CreateStore(b_.CreateLoad(d, at(vector, i)), at(accepted_f, i));
+  }
+  b_.CreateStore(norm, norm_at_accepted);
+  b_.CreateStore(b_.getInt32(0), halvings);
+  b_.CreateCondBr(b_.CreateFCmpOLT(norm, constant(HUGE_VAL)), solve, failed);
+  b_.SetInsertPoint(solve);
+  EmitSolve(n, 1, matrix, vector, singular);
+  b_.CreateStore(constant(1.0), lambda);
+  llvm::Value* converged = b_.getTrue();
+  for (std::size_t i = 0; i < n; ++i) {
+    llvm::Value* full_step = b_.CreateLoad(d, at(vector, i));
+    b_.CreateStore(full_step, at(step, i));
+    llvm::Value* next = b_.CreateFSub(b_.CreateLoad(d, at(accepted_x, i)), full_step);
+    b_.CreateStore(next, Pointer(loop.members[i]));
+    llvm::Value* bound = b_.CreateFAdd(
+        b_.CreateFMul(constant(kNewtonRelativeTolerance), b_.CreateUnaryIntrinsic(llvm::Intrinsic::fabs, next)),
+        constant(kNewtonAbsoluteTolerance));
+    converged = b_.CreateAnd(converged, b_.CreateFCmpOLE(b_.CreateUnaryIntrinsic(llvm::Intrinsic::fabs, full_step), bound));
+  }
+  b_.CreateCondBr(converged, done, again);
+  b_.SetInsertPoint(again);
+  llvm::Value* next_iteration = b_.CreateAdd(b_.CreateLoad(i32, iteration), b_.getInt32(1));
+  b_.CreateStore(next_iteration, iteration);
+  b_.CreateCondBr(b_.CreateICmpSLT(next_iteration, b_.getInt32(kNewtonIterations)), body, failed);
+
+  b_.SetInsertPoint(done);
+  for (std::size_t i = 0; i < n; ++i) b_.CreateStore(b_.CreateLoad(d, Pointer(loop.members[i])), guess_at(i));
+  cache_.clear();
+}
+
+// A block that writes the failing loop's report (work_layout.h) from the last
+// accepted iterate and returns `status`; `stalled`: the line search gave up.
+llvm::BasicBlock* ModuleEmitter::NewtonFailure(const LoopSolve& loop, llvm::Value* accepted_x, llvm::Value* accepted_f,
+                                               llvm::Value* iteration, int status, bool stalled) {
+  llvm::BasicBlock* resume = b_.GetInsertBlock();
+  llvm::BasicBlock* block = llvm::BasicBlock::Create(context_, "newton_failed", function_);
+  b_.SetInsertPoint(block);
+  llvm::Type* d = Double();
+  const std::size_t n = loop.members.size();
+  auto report_at = [&](std::size_t i) {
+    return b_.CreateConstInBoundsGEP1_64(d, function_->getArg(kWork), work_layout_.report_offset + i);
+  };
+  b_.CreateStore(llvm::ConstantFP::get(d, static_cast<double>(loop.newton_number) + 1.0), report_at(0));
+  b_.CreateStore(b_.CreateSIToFP(b_.CreateLoad(b_.getInt32Ty(), iteration), d), report_at(1));
+  b_.CreateStore(llvm::ConstantFP::get(d, stalled ? 1.0 : 0.0), report_at(2));
+  for (std::size_t i = 0; i < n; ++i) {
+    b_.CreateStore(b_.CreateLoad(d, b_.CreateConstInBoundsGEP1_64(d, accepted_x, i)),
+                   report_at(runtime::kLoopReportHeader + i));
+    b_.CreateStore(b_.CreateLoad(d, b_.CreateConstInBoundsGEP1_64(d, accepted_f, i)),
+                   report_at(runtime::kLoopReportHeader + n + i));
+  }
+  b_.CreateRet(b_.getInt32(status));
+  b_.SetInsertPoint(resume);
+  return block;
 }
 
 // How far a value read from memory moves per iteration; 0 when it stays.
@@ -616,9 +750,9 @@ llvm::Function* ModuleEmitter::EntryFunction(const std::string& name, const std:
 llvm::Value* ModuleEmitter::WorkBuffer(std::size_t count) {
   if (count == 0) return llvm::ConstantPointerNull::get(DoublePointer());
   if (FitsOnStack(count)) return EntryAlloca(Double(), count);
-  const std::size_t offset = work_layout_.guess_count + large_used_;
+  const std::size_t offset = work_layout_.large_offset + large_used_;
   large_used_ += count;
-  CDPM_CHECK(work_layout_.guess_count + large_used_ <= work_layout_.size,
+  CDPM_CHECK(work_layout_.large_offset + large_used_ <= work_layout_.size,
              "the work layout has room for every large buffer of an entry point");
   return b_.CreateConstInBoundsGEP1_64(Double(), entry_work_, offset);
 }
@@ -651,9 +785,9 @@ void ModuleEmitter::DefineInitialize() {
   llvm::Value* yp = b_.CreateSelect(b_.CreateIsNull(yp_argument), WorkBuffer(shell.unknown_count), yp_argument);
   llvm::Value* null = llvm::ConstantPointerNull::get(p);
   llvm::Value* work = function->getArg(5);
-  // A new start: every Newton loop starts from zero, as in fresh work memory.
-  if (work_layout_.guess_count > 0)
-    b_.CreateMemSet(work, b_.getInt8(0), b_.getInt64(work_layout_.guess_count * sizeof(double)), llvm::MaybeAlign(8));
+  // A new start: no loop has failed. The initialize chunks set the Newton start guesses.
+  if (work_layout_.report_size > 0)
+    b_.CreateStore(llvm::ConstantFP::get(Double(), 0.0), b_.CreateConstInBoundsGEP1_64(Double(), work, work_layout_.report_offset));
   CallChunks(ChunkGroup::Initialize, {llvm::ConstantFP::get(Double(), 0.0), function->getArg(1), yp, function->getArg(0),
                                       function->getArg(3), null, null, null, null, llvm::ConstantFP::get(Double(), 0.0),
                                       preset, work});
@@ -779,6 +913,23 @@ void ModuleEmitter::DefineMetadata() {
   names("unknown_names", shell.unknown_names);
   names("input_names", shell.input_names);
   names("output_names", shell.output_names);
+  // What a failure message names (docs/abi.md, "Failure reports").
+  names("unknown_equations", shell.unknown_equations);
+  names("unknown_guesses", shell.unknown_guesses);
+  count("loop_report_offset", work_layout_.report_offset);
+  count("newton_loop_count", shell.newton_loops.size());
+  std::vector<std::int64_t> sizes;
+  std::vector<std::string> members, equations, guesses;
+  for (const runtime::NewtonLoop& loop : shell.newton_loops) {
+    sizes.push_back(static_cast<std::int64_t>(loop.members.size()));
+    members.insert(members.end(), loop.members.begin(), loop.members.end());
+    equations.insert(equations.end(), loop.equations.begin(), loop.equations.end());
+    guesses.insert(guesses.end(), loop.guesses.begin(), loop.guesses.end());
+  }
+  integers("newton_loop_sizes", sizes);
+  names("newton_loop_members", members);
+  names("newton_loop_equations", equations);
+  names("newton_loop_guesses", guesses);
 }
 
 std::unique_ptr<llvm::Module> ModuleEmitter::Run() {

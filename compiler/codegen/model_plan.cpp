@@ -72,8 +72,8 @@ using SparseRow = std::vector<std::pair<std::uint32_t, ExprId>>;
 
 class Planner {
  public:
-  Planner(const AnalysedModel& analysed, bool with_jacobians)
-      : analysed_(analysed), model_(analysed.model), with_jacobians_(with_jacobians) {
+  Planner(const AnalysedModel& analysed, bool with_jacobians, const SourceManager* sources)
+      : analysed_(analysed), model_(analysed.model), with_jacobians_(with_jacobians), sources_(sources) {
     plan_.graph = model_.graph;
     plan_.symbol_prefix = "cdpm_" + model_.name + "_";
   }
@@ -99,6 +99,10 @@ class Planner {
   std::size_t n() const { return plan_.shell.unknown_count; }
 
   void DescribeInterface();
+  void DescribeUnknowns();
+  void IndexEquations();
+  std::string EquationLocation(ir::VarKind kind, std::uint32_t index) const;
+  std::string GuessHint(const NodeRef& member) const;
   void LayOutStorage();
   void PlanOdeRhs();
   void PlanOdeJacobian();
@@ -120,6 +124,7 @@ class Planner {
     steps.push_back(std::move(step));
   }
   LoopSolve PlanLoop(const analysis::EvaluationBlock& block);
+  void DescribeNewtonLoop(const analysis::EvaluationBlock& block, LoopSolve& loop);
   template <typename VariableOf, typename TotalOf>
   SparseRow TotalDerivative(ExprId rhs, VariableOf variable_of, TotalOf total_of);
   template <typename VariableOf, typename TotalOf>
@@ -136,6 +141,11 @@ class Planner {
   std::vector<std::int64_t> unknown_of_state_, unknown_of_algebraic_, unknown_of_defined_;
   std::uint32_t loop_count_ = 0;
   bool with_jacobians_;
+  const SourceManager* sources_;
+  static constexpr std::uint32_t kNoEquation = UINT32_MAX;
+  std::vector<std::uint32_t> equation_of_state_, equation_of_algebraic_, equation_of_defined_;  // into model_.equations
+  // Each Newton loop's first guesses: work memory offset, one expression per member.
+  std::vector<std::pair<std::uint32_t, std::vector<ExprId>>> newton_starts_;
 };
 
 void Planner::DescribeInterface() {
@@ -186,6 +196,7 @@ void Planner::DescribeInterface() {
     }
   }
   shell.unknown_count = shell.unknown_names.size();
+  DescribeUnknowns();
 
   // Columns: states, then algebraics, then outputs, each in declaration order.
   using Column = runtime::ResultColumn;
@@ -200,6 +211,77 @@ void Planner::DescribeInterface() {
   }
   for (std::size_t o = 0; o < shell.output_names.size(); ++o)
     shell.columns.push_back({Column::Source::Output, static_cast<std::uint32_t>(o), shell.output_names[o]});
+}
+
+// Where the equation of an unknown or defined value is, for failure messages.
+std::string Planner::EquationLocation(ir::VarKind kind, std::uint32_t index) const {
+  if (sources_ == nullptr) return "";
+  const std::vector<std::uint32_t>& of = kind == ir::VarKind::State       ? equation_of_state_
+                                         : kind == ir::VarKind::Algebraic ? equation_of_algebraic_
+                                                                          : equation_of_defined_;
+  if (index >= of.size() || of[index] == kNoEquation) return "";
+  const SourceSpan span = model_.equations[of[index]].span;
+  if (!span.valid()) return "";
+  const LineColumn where = sources_->ResolveBegin(span);
+  return sources_->file(span.file).path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
+}
+
+void Planner::IndexEquations() {
+  equation_of_state_.assign(model_.states.size(), kNoEquation);
+  equation_of_algebraic_.assign(model_.algebraics.size(), kNoEquation);
+  equation_of_defined_.assign(model_.defined.size(), kNoEquation);
+  for (std::uint32_t e = 0; e < model_.equations.size(); ++e) {
+    const ir::Equation& equation = model_.equations[e];
+    std::vector<std::uint32_t>& of = equation.form == ir::EquationForm::Definition ? equation_of_defined_
+                                     : equation.target_kind == ir::VarKind::State  ? equation_of_state_
+                                                                                   : equation_of_algebraic_;
+    if (equation.target < of.size()) of[equation.target] = e;
+  }
+}
+
+namespace {
+
+// A declaration as the user would write it to give `variable` a guess: `what` is "(start = ...)" or " = ...".
+std::string DeclarationHint(const char* kind, const ir::Variable& variable, const char* what) {
+  const std::string name = variable.array_name.empty() ? variable.name : variable.array_name + "[...]";
+  return std::string(kind) + " " + name + what;
+}
+
+const char* DefinedKindName(const ir::Variable& variable) {
+  return variable.kind == ir::VarKind::Output ? "output" : "var";
+}
+
+}  // namespace
+
+// How to give a loop member its Newton start guess.
+std::string Planner::GuessHint(const NodeRef& member) const {
+  if (member.kind == NodeRef::Kind::Derivative) return DeclarationHint("state", model_.states.at(member.index), "(ddt = ...)");
+  const ir::Variable& variable = model_.defined.at(member.index);
+  return DeclarationHint(DefinedKindName(variable), variable, "(start = ...)");
+}
+
+void Planner::DescribeUnknowns() {
+  IndexEquations();
+  runtime::CompiledModel& shell = plan_.shell;
+  shell.unknown_equations.assign(n(), "");
+  shell.unknown_guesses.assign(n(), "");
+  for (std::uint32_t j = 0; j < model_.states.size(); ++j) {
+    auto position = static_cast<std::size_t>(unknown_of_state_[j]);
+    shell.unknown_equations[position] = EquationLocation(ir::VarKind::State, j);
+    shell.unknown_guesses[position] = DeclarationHint("state", model_.states[j], dae() ? "(ddt = ...)" : " = ...");
+  }
+  for (std::uint32_t a = 0; a < model_.algebraics.size(); ++a) {
+    if (unknown_of_algebraic_[a] == kNotAnUnknown) continue;
+    auto position = static_cast<std::size_t>(unknown_of_algebraic_[a]);
+    shell.unknown_equations[position] = EquationLocation(ir::VarKind::Algebraic, a);
+    shell.unknown_guesses[position] = DeclarationHint("algebraic", model_.algebraics[a], " = ...");
+  }
+  for (std::uint32_t k = 0; k < model_.defined.size(); ++k) {
+    if (unknown_of_defined_[k] == kNotAnUnknown) continue;
+    auto position = static_cast<std::size_t>(unknown_of_defined_[k]);
+    shell.unknown_equations[position] = EquationLocation(model_.defined[k].kind, k);
+    shell.unknown_guesses[position] = DeclarationHint(DefinedKindName(model_.defined[k]), model_.defined[k], "(start = ...)");
+  }
 }
 
 void Planner::LayOutStorage() {
@@ -241,7 +323,29 @@ LoopSolve Planner::PlanLoop(const analysis::EvaluationBlock& block) {
   loop.vector = block.vector;
   loop.solutions = block.solution;
   loop.determinant = block.determinant;
+  if (loop.mode == LoopSolve::Mode::Newton) DescribeNewtonLoop(block, loop);
   return loop;
+}
+
+// A Newton loop's place in the work memory, its first guesses (a defined
+// member's `start`, a `.ddt` member's state's `ddt`, else 0) and what a
+// failure message says about it.
+void Planner::DescribeNewtonLoop(const analysis::EvaluationBlock& block, LoopSolve& loop) {
+  loop.guess_offset = static_cast<std::uint32_t>(plan_.guess_count);
+  plan_.guess_count += block.members.size();
+  loop.newton_number = static_cast<std::uint32_t>(plan_.shell.newton_loops.size());
+  runtime::NewtonLoop& described = plan_.shell.newton_loops.emplace_back();
+  std::vector<ExprId>& starts = newton_starts_.emplace_back(loop.guess_offset, std::vector<ExprId>{}).second;
+  for (const NodeRef& member : block.members) {
+    const bool derivative = member.kind == NodeRef::Kind::Derivative;
+    const ir::Variable& variable = derivative ? model_.states.at(member.index) : model_.defined.at(member.index);
+    described.members.push_back(derivative ? variable.name + ".ddt" : variable.name);
+    described.equations.push_back(
+        EquationLocation(derivative ? ir::VarKind::State : variable.kind, member.index));
+    described.guesses.push_back(GuessHint(member));
+    const ExprId start = derivative ? variable.ddt_guess : variable.start;
+    starts.push_back(start == kNoExpr ? plan_.graph.Constant(0.0) : start);
+  }
 }
 
 void Planner::PlanOdeRhs() {
@@ -508,12 +612,19 @@ void Planner::PlanInitialize() {
   }
   for (std::size_t a = 0; a < model_.algebraics.size(); ++a)
     start[static_cast<std::size_t>(unknown_of_algebraic_[a])] = or_zero(model_.algebraics[a].start);
+  // A defined value promoted to a DAE unknown starts at its `start`, IDACalcIC's guess.
+  for (std::size_t k = 0; k < model_.defined.size(); ++k)
+    if (unknown_of_defined_[k] != kNotAnUnknown)
+      start[static_cast<std::size_t>(unknown_of_defined_[k])] = or_zero(model_.defined[k].start);
   // One buffer at a time, so that runs of constants become one table-driven loop.
   for (std::uint32_t j = 0; j < n(); ++j) Assign(plan_.initialize, {Buffer::Y, j}, start[j], kNoExpr, pc + j);
   for (std::uint32_t j = 0; j < n(); ++j) Assign(plan_.initialize, {Buffer::Yp, j}, ddt_guess[j], kNoExpr, pc + j);
   const auto inputs_at = pc + static_cast<std::uint32_t>(n());
   for (std::uint32_t k = 0; k < model_.inputs.size(); ++k)
     Assign(plan_.initialize, {Buffer::U, k}, or_zero(model_.inputs[k].start), kNoExpr, inputs_at + k);
+  // A new start: every Newton loop starts from its members' first guesses.
+  for (const auto& [offset, starts] : newton_starts_)
+    for (std::uint32_t i = 0; i < starts.size(); ++i) Assign(plan_.initialize, {Buffer::Work, offset + i}, starts[i]);
 }
 
 // The node ids counted so far: a stamp per node, so that starting a new chunk
@@ -550,8 +661,8 @@ std::size_t CountNew(const ir::ExprGraph& graph, const Step& step, SeenNodes& se
 
 }  // namespace
 
-ModelPlan PlanModel(const AnalysedModel& analysed, bool with_jacobians) {
-  return Planner(analysed, with_jacobians).Run();
+ModelPlan PlanModel(const AnalysedModel& analysed, bool with_jacobians, const SourceManager* sources) {
+  return Planner(analysed, with_jacobians, sources).Run();
 }
 
 std::vector<std::span<const Step>> SplitIntoChunks(const ir::ExprGraph& graph, std::span<const Step> steps,

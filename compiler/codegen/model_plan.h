@@ -15,13 +15,16 @@
 #include <vector>
 
 #include "compiler/analysis/analysed_model.h"
+#include "compiler/diagnostics/source_manager.h"
 #include "compiler/ir/expr_graph.h"
 #include "runtime/model/compiled_model.h"
 
 namespace cdpm::codegen {
 
-// The arrays a generated function sees. F is ydot (ODE) or res (DAE).
-enum class Buffer : std::uint8_t { Y, Yp, P, U, F, Out, Scratch, Jac };
+// The arrays a generated function sees. F is ydot (ODE) or res (DAE); Work
+// is the instance's work memory (work_layout.h), of which steps write only
+// the Newton start guesses.
+enum class Buffer : std::uint8_t { Y, Yp, P, U, F, Out, Scratch, Jac, Work };
 
 struct Slot {
   Buffer buffer = Buffer::Y;
@@ -49,7 +52,12 @@ struct LoopSolve {
   std::vector<ir::ExprId> vector;
   std::vector<ir::ExprId> solutions;
   ir::ExprId determinant = ir::kNoExpr;
-  std::uint32_t id = 0;             // names the loop's persisted Newton start guess
+  std::uint32_t id = 0;
+  // Newton only: where its start guess (its last solution) lives in the work
+  // memory, and its number in CompiledModel::newton_loops, which a failure
+  // report names.
+  std::uint32_t guess_offset = 0;
+  std::uint32_t newton_number = 0;
   // Linear only: members and vector hold this many systems with the one
   // matrix, one column of members.size() / columns entries after another.
   std::uint32_t columns = 1;
@@ -80,6 +88,7 @@ struct ModelPlan {
   std::string symbol_prefix;     // cdpm_<Model>_
   ir::ExprGraph graph;           // the model's graph, grown with derivatives
   std::size_t scratch_count = 0;
+  std::size_t guess_count = 0;  // doubles of Newton start guesses, loop after loop (LoopSolve::guess_offset)
 
   // Where each leaf's value lives, by the leaf's index. Defined leaves past
   // the model's own hold the Jacobian's loop sensitivities d member / d y.
@@ -90,7 +99,7 @@ struct ModelPlan {
   std::vector<ir::ExprId> derived;
   std::vector<std::uint32_t> derived_slot;
 
-  std::vector<Step> initialize;  // parameters, derived slots, unknowns, inputs
+  std::vector<Step> initialize;  // parameters, derived slots, unknowns, inputs, Newton start guesses
   std::vector<Step> evaluate;    // ode_rhs or dae_residual, outputs included
   std::vector<Step> jacobian;    // loop sensitivities, then sparse values, after `evaluate` has run
   bool has_jacobian = false;     // false when planned without Jacobians
@@ -104,8 +113,10 @@ struct ModelPlan {
 };
 
 // Without `with_jacobians` the plan has no Jacobian steps; the runtime then
-// differences numerically if an algorithm needs one.
-ModelPlan PlanModel(const analysis::AnalysedModel& analysed, bool with_jacobians = true);
+// differences numerically if an algorithm needs one. With `sources`, the
+// failure messages' metadata says where each equation is ("file:line:col").
+ModelPlan PlanModel(const analysis::AnalysedModel& analysed, bool with_jacobians = true,
+                    const SourceManager* sources = nullptr);
 
 // Splits steps into chunks of about `budget` expression nodes each, so that
 // no generated function grows too large for instruction selection. The

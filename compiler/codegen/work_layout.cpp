@@ -19,11 +19,12 @@ std::size_t LargeBuffers(std::initializer_list<std::size_t> buffers) {
 
 WorkLayout LayOutWork(const ModelPlan& plan) {
   WorkLayout layout;
-  for (const std::vector<Step>* group : {&plan.initialize, &plan.evaluate, &plan.jacobian})
-    for (const Step& step : *group)
-      if (step.kind == Step::Kind::Loop && step.loop->mode == LoopSolve::Mode::Newton &&
-          layout.guess_offset.try_emplace(step.loop->id, layout.guess_count).second)
-        layout.guess_count += step.loop->members.size();
+  layout.guess_count = plan.guess_count;
+  std::size_t largest_loop = 0;
+  for (const runtime::NewtonLoop& loop : plan.shell.newton_loops) largest_loop = std::max(largest_loop, loop.members.size());
+  layout.report_offset = layout.guess_count;
+  if (!plan.shell.newton_loops.empty()) layout.report_size = runtime::kLoopReportHeader + 2 * largest_loop;
+  layout.large_offset = layout.report_offset + layout.report_size;
   // The buffers each entry point asks for (ir_emitter.cpp): initialize a yp
   // when given none, the evaluation its scratch, a Jacobian its residual,
   // outputs, scratch and (dense) its nonzeros.
@@ -32,7 +33,7 @@ WorkLayout LayOutWork(const ModelPlan& plan) {
   if (plan.has_jacobian)
     large = std::max(large, LargeBuffers({shell.jacobian_pattern.nonzeros(), shell.unknown_count, shell.output_count,
                                           plan.scratch_count}));
-  layout.size = layout.guess_count + large;
+  layout.size = layout.large_offset + large;
   return layout;
 }
 

@@ -5,14 +5,19 @@
 // derives the same layout from the plan.
 //
 //   [0, guess_count)            the Newton start guesses, loop after loop
-//   [guess_count, size)         each entry point's buffers larger than
+//                               (LoopSolve::guess_offset)
+//   [report_offset, +report_size)  a failing Newton loop's report: its
+//                               number + 1 (0: none), the iterations done,
+//                               whether the line search stalled, the members
+//                               at the last iterate, their residuals there
+//                               (runtime::kLoopReportHeader)
+//   [large_offset, size)        each entry point's buffers larger than
 //                               kStackBufferLimit doubles, one after another;
 //                               entry points reuse the region, so it is as
 //                               large as the largest entry point needs
 
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
 
 #include "compiler/codegen/model_plan.h"
 
@@ -24,8 +29,9 @@ inline constexpr std::size_t kStackBufferLimit = 16384;
 inline bool FitsOnStack(std::size_t doubles) { return doubles <= kStackBufferLimit; }
 
 struct WorkLayout {
-  std::unordered_map<std::uint32_t, std::size_t> guess_offset;  // by LoopSolve::id, Newton loops only
   std::size_t guess_count = 0;
+  std::size_t report_offset = 0, report_size = 0;  // no report without Newton loops
+  std::size_t large_offset = 0;
   std::size_t size = 0;  // CompiledModel::work_size
 };
 

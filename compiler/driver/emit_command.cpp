@@ -122,7 +122,7 @@ int RunEmit(const EmitOptions& options) {
   jit::NativeOutput kind = options.llvm       ? jit::NativeOutput::LlvmIr
                                : options.assembly ? jit::NativeOutput::Assembly
                                                   : jit::NativeOutput::Object;
-  llvm::Expected<std::string> emitted = jit::EmitNative(*analysed, kind);
+  llvm::Expected<std::string> emitted = jit::EmitNative(*analysed, kind, &diagnostics.sources());
   if (!emitted) {
     diagnostics.Emit(model.span, DiagnosticId::CannotCompileModel, model.name, llvm::toString(emitted.takeError()));
     report();

@@ -20,7 +20,9 @@ struct Variable {
   VarKind kind = VarKind::Var;
   SourceSpan span;   // the declared name
   // Parameter default, input default, state or algebraic start value: an
-  // expression over constants and parameters, evaluated before the run.
+  // expression over constants and parameters, evaluated before the run. For
+  // an output or var, the `start` attribute (kNoExpr without one): the guess
+  // where the value is solved for, in an algebraic loop.
   ExprId start = kNoExpr;
   ExprId ddt_guess = kNoExpr;  // state attribute `ddt`
   ExprId min = kNoExpr, max = kNoExpr, nominal = kNoExpr;

@@ -86,7 +86,7 @@ llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedMode
   CompileStatistics unused;
   CompileStatistics& statistics = options.statistics ? *options.statistics : unused;
   auto start = std::chrono::steady_clock::now();
-  ModelPlan plan = PlanModel(analysed, options.jacobians);
+  ModelPlan plan = PlanModel(analysed, options.jacobians, options.sources);
   ChunkedPlan chunks = ChunkPlan(plan, options.chunk_budget, options.reroll);
   std::size_t nodes = CodeSize(plan, chunks);
   statistics.plan_seconds = SecondsSince(start);
@@ -129,9 +129,10 @@ llvm::Expected<runtime::CompiledModel> CompileModel(const analysis::AnalysedMode
   if (!addresses) return addresses.takeError();
   statistics.native_seconds = SecondsSince(start);
 
-  const std::size_t work_size = codegen::LayOutWork(plan).size;
+  const codegen::WorkLayout work = codegen::LayOutWork(plan);
   runtime::CompiledModel model = std::move(plan.shell);
-  model.work_size = work_size;
+  model.work_size = work.size;
+  model.loop_report_offset = work.report_offset;
   auto address_of = [&](const std::string& name) -> std::uint64_t {
     if (name.empty()) return 0;
     auto found = std::find(wanted.begin(), wanted.end(), name);

@@ -31,6 +31,8 @@ struct CompileOptions {
   // Uniform runs of equations, as `for` loops over arrays write them, become loops.
   bool reroll = true;
   CompileStatistics* statistics = nullptr;  // filled in when set
+  // Where the equations are, for the failure messages' "file:line:col"; none when null.
+  const SourceManager* sources = nullptr;
 };
 
 // The optimisation level for a model of `nodes` expression nodes (equations

@@ -20,8 +20,9 @@ using codegen::ModelPlan;
 using codegen::ModuleContents;
 using codegen::PlanModel;
 
-llvm::Expected<std::string> EmitNative(const analysis::AnalysedModel& analysed, NativeOutput output) {
-  ModelPlan plan = PlanModel(analysed);
+llvm::Expected<std::string> EmitNative(const analysis::AnalysedModel& analysed, NativeOutput output,
+                                       const SourceManager* sources) {
+  ModelPlan plan = PlanModel(analysed, true, sources);
   ChunkedPlan chunks = ChunkPlan(plan, CompileOptions{}.chunk_budget);
   const jit::OptimizationLevel level = LevelForSize(CodeSize(plan, chunks));
   ModuleContents contents;

@@ -16,6 +16,8 @@ namespace cdpm::jit {
 enum class NativeOutput { LlvmIr, Assembly, Object };
 
 // Returns the text (IR, assembly) or bytes (object) of the compiled model.
-llvm::Expected<std::string> EmitNative(const analysis::AnalysedModel& analysed, NativeOutput output);
+// With `sources`, the loop metadata says where each equation is.
+llvm::Expected<std::string> EmitNative(const analysis::AnalysedModel& analysed, NativeOutput output,
+                                       const SourceManager* sources = nullptr);
 
 }  // namespace cdpm::jit

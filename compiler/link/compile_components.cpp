@@ -46,6 +46,7 @@ std::optional<std::vector<ComponentCode>> CompileComponents(const ir::Program& p
       }
       jit::CompileOptions compile_options;
       compile_options.jacobians = algorithm.uses_jacobian;
+      compile_options.sources = &diagnostics.sources();
       llvm::Expected<runtime::CompiledModel> code = jit::CompileModel(*analysed, compile_options);
       if (!code) {
         diagnostics.Emit(resolved.span, DiagnosticId::CannotCompileModel, resolved.name, llvm::toString(code.takeError()));

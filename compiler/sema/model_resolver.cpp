@@ -19,7 +19,8 @@ constexpr std::array<std::string_view, 6> kAttributeNames = {"start", "ddt", "mi
 
 bool AttributeAllowed(std::string_view attribute, DeclKind kind) {
   if (kind == DeclKind::Const) return false;
-  if (attribute == "start") return kind == DeclKind::State || kind == DeclKind::Algebraic;
+  // On an output or var, `start` is the guess where the value is solved for (an algebraic loop).
+  if (attribute == "start") return kind != DeclKind::Parameter && kind != DeclKind::Input;
   if (attribute == "ddt") return kind == DeclKind::State;
   return true;
 }
@@ -141,7 +142,9 @@ class ModelResolver {
       if (name != "unit" && attribute.is_string) {
         diagnostics_.Emit(attribute.span, DiagnosticId::AttributeNeedsNumber, name);
       }
-      if (name == "start" && declaration.value != ast::kNoExpr) {
+      // An output's or var's `= expr` is its equation, not a start value.
+      if (name == "start" && declaration.value != ast::kNoExpr && symbol.kind != DeclKind::Output &&
+          symbol.kind != DeclKind::Var) {
         diagnostics_.Emit(attribute.name.span, DiagnosticId::StartGivenTwice, declaration.name.text)
             .Note(module_.expr(declaration.value).span, DiagnosticId::NoteStartGivenHere);
       }
@@ -244,11 +247,11 @@ class ModelResolver {
   void LowerStartAndAttributes(const Symbol& symbol) {
     if (symbol.kind == DeclKind::Const || symbol.size_failed) return;
     const ast::Declaration& declaration = *symbol.declaration;
-    bool has_start = symbol.kind == DeclKind::Parameter || symbol.kind == DeclKind::Input ||
-                     symbol.kind == DeclKind::State || symbol.kind == DeclKind::Algebraic;
+    bool value_is_start = symbol.kind == DeclKind::Parameter || symbol.kind == DeclKind::Input ||
+                          symbol.kind == DeclKind::State || symbol.kind == DeclKind::Algebraic;
     ir::ExprId start = ir::kNoExpr, ddt = ir::kNoExpr, min = ir::kNoExpr, max = ir::kNoExpr, nominal = ir::kNoExpr;
     std::string unit;
-    if (has_start && declaration.value != ast::kNoExpr) start = LowerStartExpr(declaration.value);
+    if (value_is_start && declaration.value != ast::kNoExpr) start = LowerStartExpr(declaration.value);
     for (const ast::Attribute& attribute : declaration.attributes) {
       const std::string& name = attribute.name.text;
       if (!AttributeAllowed(name, symbol.kind) || attribute.is_string != (name == "unit")) continue;
@@ -257,13 +260,13 @@ class ModelResolver {
         continue;
       }
       ir::ExprId value = LowerStartExpr(attribute.value);
-      if (name == "start" && declaration.value == ast::kNoExpr) start = value;
+      if (name == "start" && (declaration.value == ast::kNoExpr || !value_is_start)) start = value;
       if (name == "ddt") ddt = value;
       if (name == "min") min = value;
       if (name == "max") max = value;
       if (name == "nominal") nominal = value;
     }
-    if (has_start && start == ir::kNoExpr) start = model().graph.Constant(0);  // the §4.1 default
+    if (value_is_start && start == ir::kNoExpr) start = model().graph.Constant(0);  // the §4.1 default
     std::vector<ir::Variable>& variables = VariablesOf(symbol.kind);
     for (std::int64_t element = 0; element < symbol.size; ++element) {
       ir::Variable& variable = variables[symbol.first + element];

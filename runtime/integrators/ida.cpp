@@ -12,6 +12,8 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "runtime/integrators/builtin_algorithms.h"
 #include "runtime/integrators/solver_failure.h"
@@ -30,6 +32,12 @@ CallbackRecord& RecordOf(void* record) { return *static_cast<CallbackRecord*>(re
 const char* kSingularRemedy =
     "every algebraic unknown needs an equation whose derivative in it is nonzero at the solution: rewrite the "
     "equation (z^2 = 0 as z = 0), or start the unknown away from where that derivative vanishes";
+
+const char* kStartRemedy =
+    "give start values that satisfy the algebraic equations, and ddt values as guesses for the derivatives";
+
+// Algebraic equations named when IDACalcIC fails: those furthest from 0 at the start.
+constexpr std::size_t kResidualsNamed = 3;
 
 constexpr PropertySetters kIdaSetters{"IDA", IDASStolerances, IDASetMaxNumSteps, IDASetMaxOrd, IDASetMaxStep,
                                       IDASetMinStep};
@@ -97,6 +105,7 @@ class Ida final : public IntegrationBase {
   // Frees the SUNDIALS objects of an earlier Initialize, IDA's memory first.
   void ReleaseSolver();
   Status ConsistentStart(double t0, double first_output);
+  std::string StartResiduals(double t0, std::string& remedy) const;
   void CopyOut();
   Status SolverFailure(int flag, double t) const;
   // SingularMatrixReason for IDA's last linear solver call.
@@ -199,15 +208,51 @@ Status Ida::ConsistentStart(double t0, double first_output) {
     const std::string singular = run_.record.model_status == kModelOk ? SingularReason() : "";
     if (run_.record.model_status != kModelOk) detail += ", " + run_.record.model_reason;
     if (!singular.empty()) detail += ": " + singular;
-    return Failure(Info(), t0, "inconsistent initial conditions (IDACalcIC failed: " + detail + ")",
-                   singular.empty() ? "give start values that satisfy the algebraic equations, and ddt values as "
-                                      "guesses for the derivatives"
-                                    : kSingularRemedy);
+    std::string remedy = singular.empty() ? kStartRemedy : kSingularRemedy;
+    const std::string residuals = singular.empty() ? StartResiduals(t0, remedy) : "";
+    return Failure(Info(), t0, "inconsistent initial conditions (IDACalcIC failed: " + detail + ")" + residuals,
+                   remedy);
   }
   SetupCheck check(Info(), t0, IDAGetReturnFlagName);
   check(IDAGetConsistentIC(memory_.get(), y_.get(), yp_.get()), "IDAGetConsistentIC");
   if (check.ok()) CopyOut();
   return check.status();
+}
+
+// The algebraic equations with the largest residuals at the start (IDACalcIC's
+// first iterate), "; the largest residuals of the algebraic equations at the
+// start: 'vd' -20 (equation at m.cdpm:12:5), ...", and a remedy naming the
+// start guesses to give; "" when none is off (or they cannot be evaluated).
+std::string Ida::StartResiduals(double t0, std::string& remedy) const {
+  ModelInstance& component = *run_.record.component;
+  const CompiledModel& model = component.model();
+  std::vector<double> residuals(component.size(), 0.0);
+  if (component.Residual(t0, component.y.data(), component.yp.data(), residuals.data()) != kModelOk) return "";
+  std::vector<std::size_t> off;
+  for (std::size_t i = 0; i < residuals.size(); ++i)
+    if (i < model.differential_ids.size() && model.differential_ids[i] == 0.0 && residuals[i] != 0.0) off.push_back(i);
+  if (off.empty()) return "";
+  std::stable_sort(off.begin(), off.end(),
+                   [&](std::size_t a, std::size_t b) { return std::fabs(residuals[a]) > std::fabs(residuals[b]); });
+  off.resize(std::min(off.size(), kResidualsNamed));
+  std::string text = "; the largest residuals of the algebraic equations at the start:";
+  std::string names, hints;
+  for (std::size_t i : off) {
+    const std::string& name = model.unknown_names.at(i);
+    char value[32];
+    std::snprintf(value, sizeof value, "%.6g", residuals[i]);
+    text += (names.empty() ? " '" : ", '") + name + "' " + value;
+    if (i < model.unknown_equations.size() && !model.unknown_equations[i].empty())
+      text += " (equation at " + model.unknown_equations[i] + ")";
+    names += (names.empty() ? "'" : ", '") + name + "'";
+    if (i < model.unknown_guesses.size() && !model.unknown_guesses[i].empty())
+      hints += (hints.empty() ? "" : ", ") + model.unknown_guesses[i];
+  }
+  remedy = "give start values that satisfy the algebraic equations, first to " + names +
+           (hints.empty() ? "" : " (" + hints + ")") +
+           ", whose equations are furthest from 0 (IDA's initialisation starts from them), and ddt values as guesses "
+           "for the derivatives";
+  return text;
 }
 
 void Ida::CopyOut() {

@@ -1,10 +1,74 @@
 #include "runtime/integrators/solver_failure.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numeric>
 
 namespace cdpm::runtime {
 
+namespace {
+
+// Loop members named in a remedy: those with the largest residuals.
+constexpr std::size_t kGuessesNamed = 3;
+
+std::string Number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+// "Newton did not converge on the algebraic loop of 'vd', 'i' (30 iterations);
+// at the last iterate: vd = 5 (residual 4.3, equation at m.cdpm:12:5), ...".
+std::string LoopFailureReason(int status, const CompiledModel& model, const LoopFailure& failure) {
+  const NewtonLoop& loop = model.newton_loops.at(failure.loop);
+  std::string members;
+  for (const std::string& member : loop.members) members += (members.empty() ? "'" : ", '") + member + "'";
+  std::string reason = status == kModelSingularLoop
+                           ? "Newton's matrix of the algebraic loop of " + members + " is singular after " +
+                                 std::to_string(failure.iterations) + " iterations"
+                           : "Newton did not converge on the algebraic loop of " + members + " (" +
+                                 std::to_string(failure.iterations) + " iterations)";
+  if (failure.stalled)
+    reason += ": no step along Newton's direction reduces the residuals, as at a minimum of their size that is not "
+              "a root, so the loop may have no solution near here";
+  reason += "; at the last iterate:";
+  for (std::size_t i = 0; i < loop.members.size(); ++i) {
+    reason += (i == 0 ? " " : ", ") + loop.members[i] + " = " + Number(failure.values.at(i)) + " (residual " +
+              Number(failure.residuals.at(i));
+    if (!loop.equations.at(i).empty()) reason += ", equation at " + loop.equations[i];
+    reason += ")";
+  }
+  return reason;
+}
+
+std::string LoopFailureRemedy(const CompiledModel& model, const LoopFailure& failure) {
+  const NewtonLoop& loop = model.newton_loops.at(failure.loop);
+  std::vector<std::size_t> order(loop.members.size());
+  std::iota(order.begin(), order.end(), 0);
+  // Largest residual first; a NaN one is the largest.
+  auto size_of = [&](std::size_t i) {
+    const double residual = std::fabs(failure.residuals.at(i));
+    return std::isnan(residual) ? HUGE_VAL : residual;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return size_of(a) > size_of(b); });
+  order.resize(std::min(order.size(), kGuessesNamed));
+  std::string names, hints;
+  for (std::size_t i : order) {
+    names += (names.empty() ? "'" : ", '") + loop.members[i] + "'";
+    hints += (hints.empty() ? "" : ", ") + loop.guesses.at(i);
+  }
+  return "give " + names + (order.size() == 1 ? " a start guess" : " start guesses") + " near the solution: " + hints +
+         " (Newton starts there, then from the previous solution); or use DAE form (SolverType = DAE) so that IDA "
+         "solves the loop";
+}
+
+}  // namespace
+
 std::string ModelStatusReason(int status, const ModelInstance& component) {
+  if (const std::optional<LoopFailure>& failure = component.loop_failure();
+      failure && (status == kModelLoopSolveFailed || status == kModelSingularLoop))
+    return LoopFailureReason(status, component.model(), *failure);
   if (status != kModelNonFinite) return ModelStatusText(status);
   const std::size_t index = component.nonfinite_index();
   if (component.nonfinite_in_output()) {
@@ -29,6 +93,9 @@ std::string DomainErrorRemedy(const ModelInstance& component) {
 }
 
 std::string ModelStatusRemedy(int status, const ModelInstance& component, std::string nonfinite_remedy) {
+  if (const std::optional<LoopFailure>& failure = component.loop_failure();
+      failure && (status == kModelLoopSolveFailed || status == kModelSingularLoop))
+    return LoopFailureRemedy(component.model(), *failure);
   switch (status) {
     case kModelLoopSolveFailed:
       return "use DAE form (SolverType = DAE) so that IDA solves the loop, or give the loop's unknowns start values "

@@ -10,11 +10,14 @@
 namespace cdpm::runtime {
 
 // "the model produced NaN or infinity in y[3] (x)", "... in the output 'y'",
-// "algebraic loop solve did not converge", ...
+// "algebraic loop solve did not converge", ...; for a failed Newton loop
+// (component.loop_failure()) its members, where their equations are, and
+// their values and residuals at the last iterate.
 std::string ModelStatusReason(int status, const ModelInstance& component);
 
-// The remedy for a failing model status: DAE form for a failed or singular
-// algebraic-loop solve; for NaN or infinity, guarding a function's argument
+// The remedy for a failing model status: start guesses for the members of a
+// failed Newton loop with the largest residuals, and DAE form, for a failed or
+// singular algebraic-loop solve; for NaN or infinity, guarding a function's argument
 // when the NaN came from finite values (a domain error, which no step size
 // avoids), else `nonfinite_remedy` (the algorithm's own).
 std::string ModelStatusRemedy(int status, const ModelInstance& component, std::string nonfinite_remedy);

@@ -12,6 +12,7 @@
 #include "cdpm/check.h"
 #include "runtime/integrators/linear_algebra_memory.h"
 #include "runtime/integrators/solver_failure.h"
+#include "runtime/integrators/solver_failure.h"
 #include "runtime/manager/realtime_pacer.h"
 
 namespace cdpm::runtime {
@@ -302,7 +303,12 @@ bool SimulatorManager::UpdateOutputs(double t, bool for_row, RunOutcome& outcome
     const int status = component->instance->UpdateOutputs(t);
     if (status != kModelOk) {
       outcome.end = RunEnd::SolverFailed;
-      outcome.failure = {component->info->name, t, std::string("evaluating the outputs: ") + ModelStatusText(status), ""};
+      // A failed loop is described as the integrators describe it; other statuses keep the short text.
+      const bool loop = component->instance->loop_failure().has_value();
+      outcome.failure = {component->info->name, t,
+                         "evaluating the outputs: " +
+                             (loop ? ModelStatusReason(status, *component->instance) : std::string(ModelStatusText(status))),
+                         loop ? ModelStatusRemedy(status, *component->instance, "") : ""};
       return false;
     }
     component->outputs_current = true;

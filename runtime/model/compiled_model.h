@@ -45,6 +45,19 @@ struct ResultColumn {
   std::string name;
 };
 
+// An algebraic loop solved by Newton inside ode_rhs, as a failure names it.
+struct NewtonLoop {
+  std::vector<std::string> members;    // "vd", "i", "x.ddt"
+  std::vector<std::string> equations;  // where each member's equation is, "diode.cdpm:12:5" ("" when unknown)
+  std::vector<std::string> guesses;    // how to give each a start guess: "output vd(start = ...)"
+};
+
+// Work memory layout of a failing Newton loop's report (docs/abi.md), from
+// CompiledModel::loop_report_offset: the loop's number + 1 (0: none), the
+// iterations done, 1 when the line search found no decrease (else 0), then
+// the members at the last accepted iterate and their residuals there.
+inline constexpr std::size_t kLoopReportHeader = 3;
+
 struct CompiledModel {
   std::string name;
   bool dae = false;  // true: dae_residual is the model; false: ode_rhs is
@@ -62,6 +75,12 @@ struct CompiledModel {
   std::vector<std::string> output_names;
   std::vector<double> differential_ids;  // DAE: 1 for a differential unknown, 0 for an algebraic one
   std::vector<ResultColumn> columns;     // the CSV columns after `time`, in order
+  // Per unknown: where its equation is ("file:line:col", "" when unknown) and
+  // how to give it a start guess ("algebraic z = ...", "output vd(start = ...)").
+  std::vector<std::string> unknown_equations;
+  std::vector<std::string> unknown_guesses;
+  std::vector<NewtonLoop> newton_loops;  // by LoopSolve::newton_number
+  std::size_t loop_report_offset = 0;    // into the work memory; meaningful when newton_loops is not empty
 
   InitializeFn initialize = nullptr;
   OdeRhsFn ode_rhs = nullptr;

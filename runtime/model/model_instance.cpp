@@ -25,8 +25,28 @@ std::size_t FirstNonFinite(const double* values, std::size_t count) {
 
 }  // namespace
 
+int ModelInstance::TakeLoopReport(int status) {
+  if (status == kModelOk) return status;
+  loop_failure_.reset();
+  if ((status != kModelLoopSolveFailed && status != kModelSingularLoop) || model_->newton_loops.empty()) return status;
+  double* report = work_.data() + model_->loop_report_offset;
+  const double number = report[0];
+  report[0] = 0;  // read once: a later failure of another kind must not find it
+  if (!(number >= 1 && number <= static_cast<double>(model_->newton_loops.size()))) return status;
+  LoopFailure failure;
+  failure.loop = static_cast<std::size_t>(number) - 1;
+  failure.iterations = static_cast<std::size_t>(report[1]);
+  failure.stalled = report[2] != 0;
+  const std::size_t n = model_->newton_loops[failure.loop].members.size();
+  const double* values = report + kLoopReportHeader;
+  failure.values.assign(values, values + n);
+  failure.residuals.assign(values + n, values + 2 * n);
+  loop_failure_ = std::move(failure);
+  return status;
+}
+
 int ModelInstance::CheckFinite(int status, const double* values, const double* y_now, const double* yp_now) {
-  if (status != kModelOk) return status;
+  if (status != kModelOk) return TakeLoopReport(status);
   std::size_t index = FirstNonFinite(values, size());
   const bool in_output = index == size();
   if (in_output) index = FirstNonFinite(out.data(), out.size());
@@ -57,29 +77,30 @@ int ModelInstance::Residual(double t, const double* y_now, const double* yp_now,
 
 int ModelInstance::OdeJacobian(double t, const double* y_now, double* jac) {
   ++counts_.jacobian;
-  return model_->ode_jacobian(t, y_now, p.data(), u.data(), jac, work_.data());
+  return TakeLoopReport(model_->ode_jacobian(t, y_now, p.data(), u.data(), jac, work_.data()));
 }
 
 int ModelInstance::DaeJacobian(double t, const double* y_now, const double* yp_now, double cj, double* jac) {
   ++counts_.jacobian;
-  return model_->dae_jacobian(t, y_now, yp_now, p.data(), u.data(), cj, jac, work_.data());
+  return TakeLoopReport(model_->dae_jacobian(t, y_now, yp_now, p.data(), u.data(), cj, jac, work_.data()));
 }
 
 int ModelInstance::OdeSparseJacobian(double t, const double* y_now, double* values) {
   ++counts_.jacobian;
-  return model_->ode_sparse_jacobian(t, y_now, p.data(), u.data(), values, work_.data());
+  return TakeLoopReport(model_->ode_sparse_jacobian(t, y_now, p.data(), u.data(), values, work_.data()));
 }
 
 int ModelInstance::DaeSparseJacobian(double t, const double* y_now, const double* yp_now, double cj,
                                      double* values) {
   ++counts_.jacobian;
-  return model_->dae_sparse_jacobian(t, y_now, yp_now, p.data(), u.data(), cj, values, work_.data());
+  return TakeLoopReport(model_->dae_sparse_jacobian(t, y_now, yp_now, p.data(), u.data(), cj, values, work_.data()));
 }
 
 int ModelInstance::UpdateOutputs(double t) {
   if (model_->dae)
-    return model_->dae_residual(t, y.data(), yp.data(), p.data(), u.data(), scratch_.data(), out.data(), work_.data());
-  return model_->ode_rhs(t, y.data(), p.data(), u.data(), scratch_.data(), out.data(), work_.data());
+    return TakeLoopReport(
+        model_->dae_residual(t, y.data(), yp.data(), p.data(), u.data(), scratch_.data(), out.data(), work_.data()));
+  return TakeLoopReport(model_->ode_rhs(t, y.data(), p.data(), u.data(), scratch_.data(), out.data(), work_.data()));
 }
 
 }  // namespace cdpm::runtime

@@ -7,6 +7,7 @@
 // mutable: two of them may run on two threads at once.
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "runtime/model/compiled_model.h"
@@ -16,6 +17,15 @@ namespace cdpm::runtime {
 struct EvaluationCounts {
   std::size_t rhs = 0;       // EvaluateDiffEquations or EvaluateAlgebraicEquations calls
   std::size_t jacobian = 0;  // Jacobian evaluations
+};
+
+// A Newton loop of the evaluation that failed (CompiledModel::newton_loops).
+struct LoopFailure {
+  std::size_t loop = 0;
+  std::size_t iterations = 0;
+  bool stalled = false;           // the line search found no decrease of the residuals
+  std::vector<double> values;     // each member at the last accepted iterate
+  std::vector<double> residuals;  // its equation's residual there, member - rhs
 };
 
 class ModelInstance {
@@ -53,15 +63,22 @@ class ModelInstance {
   // argument outside its domain (sqrt or log of a negative number, 0/0), which
   // a smaller step does not cure.
   bool nonfinite_is_domain_error() const { return nonfinite_is_domain_error_; }
+  // The loop whose Newton failed in the last call that returned
+  // kModelLoopSolveFailed or kModelSingularLoop, read from the report the
+  // generated code leaves in the work memory; empty after other failures.
+  const std::optional<LoopFailure>& loop_failure() const { return loop_failure_; }
 
  private:
   int CheckFinite(int status, const double* values, const double* y_now, const double* yp_now);
+  // Reads and clears the work memory's loop report after a failing call; returns `status`.
+  int TakeLoopReport(int status);
 
   const CompiledModel* model_;
   EvaluationCounts counts_;
   std::size_t nonfinite_index_ = 0;
   bool nonfinite_in_output_ = false;
   bool nonfinite_is_domain_error_ = false;
+  std::optional<LoopFailure> loop_failure_;
   std::vector<double> scratch_;
   std::vector<double> work_;  // model().work_size doubles, zero-filled: Newton guesses and large buffers
 };

@@ -36,9 +36,10 @@ if test.check_code(ode, 0, "emit --solver-type ODE of the nonlinear loop"):
     check_only_constants(test, ode.stdout, "nonlinear loop, ODE form")
     test.check(exported_count(test, ode.stdout, "cdpm_FrictionLoop_is_dae", "ODE form") == 0,
                "--solver-type ODE emits the ODE form")
-    # Newton keeps one start guess per loop member: x.ddt and force.
+    # Newton keeps one start guess per loop member, x.ddt and force, then the
+    # report of a failure: 3 header values and a value and residual per member.
     work = exported_count(test, ode.stdout, "cdpm_FrictionLoop_work_size", "ODE form")
-    test.check(work == 2, f"the nonlinear loop's work memory holds its 2 guesses, not {work}")
+    test.check(work == 2 + 3 + 2 * 2, f"the nonlinear loop's work memory holds its 2 guesses and its report, not {work}")
 
 dae = test.run("emit", model("friction_loop.cdpm"), "--llvm")
 if test.check_code(dae, 0, "emit of the nonlinear loop, SolverType Auto"):

@@ -8,11 +8,16 @@
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "cdpm/model_abi.h"
 
 extern const int64_t cdpm_FrictionLoop_parameter_storage, cdpm_FrictionLoop_unknown_count;
 extern const int64_t cdpm_FrictionLoop_output_count, cdpm_FrictionLoop_work_size, cdpm_FrictionLoop_is_dae;
+extern const int64_t cdpm_FrictionLoop_newton_loop_count, cdpm_FrictionLoop_newton_loop_sizes[],
+    cdpm_FrictionLoop_loop_report_offset;
+extern const char* const cdpm_FrictionLoop_newton_loop_members[];
+extern const char* const cdpm_FrictionLoop_newton_loop_guesses[];
 cdpm_initialize_fn cdpm_FrictionLoop_initialize;
 cdpm_ode_rhs_fn cdpm_FrictionLoop_ode_rhs;
 
@@ -57,8 +62,17 @@ int main(void) {
   if (cdpm_FrictionLoop_is_dae != 0 || cdpm_FrictionLoop_unknown_count != 1 || cdpm_FrictionLoop_output_count != 1 ||
       cdpm_FrictionLoop_parameter_storage > 8)
     return fail("unexpected counts");
-  /* The loop's two members, x.ddt and force, each keep a Newton start guess. */
-  if (cdpm_FrictionLoop_work_size != 2) return fail("the work memory is not the loop's two guesses");
+  /* The loop's two members, x.ddt and force, each keep a Newton start guess;
+     then the report of a failure: 3 header values, a value and a residual each. */
+  if (cdpm_FrictionLoop_work_size != 2 + 3 + 2 * 2 || cdpm_FrictionLoop_loop_report_offset != 2)
+    return fail("the work memory is not the loop's two guesses and its failure report");
+  /* What a failure message names: the members and the declarations that give their guesses. */
+  if (cdpm_FrictionLoop_newton_loop_count != 1 || cdpm_FrictionLoop_newton_loop_sizes[0] != 2 ||
+      strcmp(cdpm_FrictionLoop_newton_loop_members[0], "x.ddt") != 0 ||
+      strcmp(cdpm_FrictionLoop_newton_loop_members[1], "force") != 0 ||
+      cdpm_FrictionLoop_newton_loop_members[2] != NULL ||
+      strcmp(cdpm_FrictionLoop_newton_loop_guesses[1], "var force(start = ...)") != 0)
+    return fail("the loop's metadata does not name its members and their guesses");
   const double h = 1e-3, c[2] = {0.5, 0.9};
   Instance together[2], alone[2];
   for (int k = 0; k < 2; ++k)

@@ -118,7 +118,8 @@ void ExpectThreadsChangeNothing(const runtime::CompiledModel& compiled, const Ru
 
 TEST(TwoInstances, NewtonLoopAdvancedOnTwoThreadsAgreesBitForBit) {
   runtime::CompiledModel compiled = CompileOrFail(AnalyseForOde(TwoRootLoop()));
-  ASSERT_EQ(compiled.work_size, 1u) << "one Newton start guess for the loop's one member";
+  ASSERT_EQ(compiled.work_size, 1u + runtime::kLoopReportHeader + 2)
+      << "one Newton start guess for the loop's one member, and the report of its failure (header, value, residual)";
   // CvodeBDF calls the generated Jacobian too, which runs the Newton solve again.
   ExpectThreadsChangeNothing(compiled, {"CvodeBDF", 500.0, {1.0, -1.0}});
   ExpectThreadsChangeNothing(compiled, {"RungeKutta4", 500.0, {1.0, -1.0}});
