@@ -5,10 +5,11 @@
    Each entry point returns a cdpm_model_status. Every one takes `work`, the
    caller's instance's own work memory of the model's work_size doubles
    (`cdpm_<Model>_work_size`): Newton start guesses of the loops solved inside
-   the evaluation, then room for buffers too large for the stack. It is
-   zero-filled when allocated and belongs to one instance; calls with different
-   work memory may run at once on different threads. A call's results depend
-   only on its arguments and that memory. */
+   the evaluation, the report a failing loop leaves (its number, iterations,
+   members and residuals; docs/abi.md), then room for buffers too large for
+   the stack. It is zero-filled when allocated and belongs to one instance;
+   calls with different work memory may run at once on different threads. A
+   call's results depend only on its arguments and that memory. */
 
 #ifndef CDPM_MODEL_ABI_H
 #define CDPM_MODEL_ABI_H
@@ -19,15 +20,16 @@ extern "C" {
 
 typedef enum cdpm_model_status {
   CDPM_MODEL_OK = 0,
-  CDPM_MODEL_LOOP_SOLVE_FAILED = 1, /* Newton on an algebraic loop did not converge */
+  CDPM_MODEL_LOOP_SOLVE_FAILED = 1, /* Newton on an algebraic loop did not converge (its report is in `work`) */
   CDPM_MODEL_SINGULAR_LOOP = 2,     /* a loop's matrix is singular at this point */
   CDPM_MODEL_NON_FINITE = 3         /* a derivative, residual or output is NaN or infinite (set by the runtime) */
 } cdpm_model_status;
 
 /* Fills, in order, every parameter whose preset flag is 0 (defaults may read
    earlier parameters), the derived parameter slots p[parameter_count...],
-   then y, yp and u entries whose preset flag is 0, and resets the Newton
-   start guesses in `work` to zero. `preset` is laid out as
+   then y, yp and u entries whose preset flag is 0, sets the Newton start
+   guesses in `work` to the loop members' start values (0 where none is
+   given) and clears the failure report. `preset` is laid out as
    [parameters | unknowns | inputs]; null means no flag is set. `yp` may be null. */
 typedef int cdpm_initialize_fn(double* p, double* y, double* yp, double* u, const unsigned char* preset,
                                double* work);
