@@ -1,5 +1,6 @@
 add_library(cdpm_analysis
   analyse.cpp
+  start_guesses.cpp
   dae_check.cpp
   dae_ode_form.cpp
   dependency_graph.cpp
