@@ -368,7 +368,7 @@ class Reducer {
       // Rather dummies: higher derivatives, then unknowns the user gave no start value,
       // so that the states the run starts from are the values the user gave.
       bool given = graph_.order_of_variable[integral] == 0 &&
-                   UnknownVariable(working_, system_.unknowns[graph_.unknown_of_variable[integral]]).start != ir::kNoExpr;
+                   UnknownVariable(working_, system_.unknowns[graph_.unknown_of_variable[integral]]).start_given;
       info.dummy_preference.push_back(static_cast<int>(2 * graph_.order_of_variable[c]) + (given ? 0 : 1));
       values.push_back(ReducedLeaf(graph, integral));
       derivatives.push_back(ReducedLeaf(graph, c));
@@ -405,7 +405,9 @@ class Reducer {
       std::uint32_t integral = graph_.integral_of_variable[set.candidates[j]];
       // A state's start value is the user's to keep; an algebraic's is a guess.
       bool state = system_.unknowns[graph_.unknown_of_variable[integral]].differential();
-      ir::ExprId given = graph_.order_of_variable[integral] == 0 && state ? StartOf(graph, values[j]) : ir::kNoExpr;
+      bool written = UnknownVariable(working_, system_.unknowns[graph_.unknown_of_variable[integral]]).start_given;
+      ir::ExprId given =
+          graph_.order_of_variable[integral] == 0 && state && written ? StartOf(graph, values[j]) : ir::kNoExpr;
       info.start_outputs.push_back(given == ir::kNoExpr ? UINT32_MAX
                                                         : AddOutput(prefix + ".start[" + std::to_string(j) + "]", given));
       info.value_outputs.push_back(AddOutput(prefix + ".value[" + std::to_string(j) + "]", values[j]));

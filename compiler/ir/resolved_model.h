@@ -24,6 +24,7 @@ struct Variable {
   // an output or var, the `start` attribute (kNoExpr without one): the guess
   // where the value is solved for, in an algebraic loop.
   ExprId start = kNoExpr;
+  bool start_given = false;    // the user wrote it: not §4.1's default of 0
   ExprId ddt_guess = kNoExpr;  // state attribute `ddt`
   ExprId min = kNoExpr, max = kNoExpr, nominal = kNoExpr;
   std::string unit;

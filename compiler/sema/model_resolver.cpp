@@ -266,11 +266,13 @@ class ModelResolver {
       if (name == "max") max = value;
       if (name == "nominal") nominal = value;
     }
+    const bool start_given = start != ir::kNoExpr;
     if (value_is_start && start == ir::kNoExpr) start = model().graph.Constant(0);  // the §4.1 default
     std::vector<ir::Variable>& variables = VariablesOf(symbol.kind);
     for (std::int64_t element = 0; element < symbol.size; ++element) {
       ir::Variable& variable = variables[symbol.first + element];
       variable.start = start;
+      variable.start_given = start_given;
       variable.ddt_guess = ddt;
       variable.min = min;
       variable.max = max;

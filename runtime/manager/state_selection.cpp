@@ -112,6 +112,7 @@ Status StateSelection::CheckStarts(const ModelInstance& component, const Algorit
   for (std::size_t i = 0; i < sets.size(); ++i) {
     const StateSet& set = sets[i];
     std::string changed;
+    std::vector<std::string> changed_names;
     for (std::size_t j = 0; j < set.candidate_count(); ++j) {
       if (set.start_outputs.empty() || set.start_outputs[j] == kNoStart) continue;
       const double given = component.out[set.start_outputs[j]];
@@ -119,6 +120,7 @@ Status StateSelection::CheckStarts(const ModelInstance& component, const Algorit
       if (std::abs(value - given) <= kStartTolerance * (1 + std::abs(given))) continue;
       changed += fmt::format("{}'{}' was given {:.10g} but is {:.10g}", changed.empty() ? "" : ", ",
                              set.candidate_names[j], given, value);
+      changed_names.push_back(set.candidate_names[j]);
     }
     if (changed.empty()) continue;
     std::vector<std::string> states;
@@ -131,9 +133,9 @@ Status StateSelection::CheckStarts(const ModelInstance& component, const Algorit
                                "with the state{} {} kept",
                                who_.empty() ? "" : " of " + who_, Quoted(set.constraint_names), changed,
                                states.size() == 1 ? "" : "s", Quoted(states)),
-                   fmt::format("give start values that satisfy the constraints, or give one only to {} of {} and "
-                               "let the others be computed",
-                               set.state_count(), Quoted(set.candidate_names)));
+                   fmt::format("give start values that satisfy the constraints, or leave out the start value of {} "
+                               "so that it is computed",
+                               Quoted(changed_names)));
   }
   return Status::Ok();
 }
