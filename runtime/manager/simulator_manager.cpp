@@ -225,24 +225,14 @@ bool SimulatorManager::StretchesSyncSteps() const {
                      [](const std::unique_ptr<Component>& c) { return c->info->error_estimation; });
 }
 
-bool SimulatorManager::StartStateSelection(RunOutcome& outcome) {
+bool SimulatorManager::StateSelectionAtStart(StartPhase phase, RunOutcome& outcome) {
   for (const std::unique_ptr<Component>& component : components_) {
     if (!component->state_selection) continue;
-    const Status status = component->state_selection->Start(*component->instance, *component->info, 0.0);
-    component->outputs_current = false;
-    if (!status.ok()) {
-      outcome.end = RunEnd::SolverFailed;
-      outcome.failure = status.failure();
-      return false;
-    }
-  }
-  return true;
-}
-
-bool SimulatorManager::CheckStartValues(RunOutcome& outcome) {
-  for (const std::unique_ptr<Component>& component : components_) {
-    if (!component->state_selection) continue;
-    const Status status = component->state_selection->CheckStarts(*component->instance, *component->info, 0.0);
+    StateSelection& selection = *component->state_selection;
+    const Status status = phase == StartPhase::Choose
+                              ? selection.Start(*component->instance, *component->info, 0.0)
+                              : selection.CheckStarts(*component->instance, *component->info, 0.0);
+    if (phase == StartPhase::Choose) component->outputs_current = false;
     if (!status.ok()) {
       outcome.end = RunEnd::SolverFailed;
       outcome.failure = status.failure();
@@ -440,13 +430,13 @@ RunOutcome SimulatorManager::Run() {
   for (SimulationObserver* observer : observers_) observer->OnStart(layout_, grid_.stop_time());
 
   RunOutcome outcome;
-  if (!StartStateSelection(outcome)) return Finish(outcome);
+  if (!StateSelectionAtStart(StartPhase::Choose, outcome)) return Finish(outcome);
   if (!UpdateOutputs(0, true, outcome)) return Finish(outcome);
   Exchange();
   if (!InitializeIntegrators(outcome)) return Finish(outcome);
   for (const std::unique_ptr<Component>& component : components_) component->outputs_current = false;
   if (!UpdateOutputs(0, true, outcome)) return Finish(outcome);
-  if (!CheckStartValues(outcome)) return Finish(outcome);
+  if (!StateSelectionAtStart(StartPhase::CheckGivenStarts, outcome)) return Finish(outcome);
   Exchange();
   if (!Record(0, outcome)) return Finish(outcome);
 

@@ -107,8 +107,10 @@ class SimulatorManager {
   bool StretchesSyncSteps() const;
   StepLimits Limits() const;
   MaybeRefusal CheckMinTimeSteps() const;
-  bool StartStateSelection(RunOutcome& outcome);
-  bool CheckStartValues(RunOutcome& outcome);  // after the consistent start: given starts kept
+  // Before the integrators start, each state set's choice; once the start is
+  // consistent, the check that the start values the user gave are kept.
+  enum class StartPhase : bool { Choose, CheckGivenStarts };
+  bool StateSelectionAtStart(StartPhase phase, RunOutcome& outcome);
   bool InitializeIntegrators(RunOutcome& outcome);
   bool ReviewStateSelection(double t, RunOutcome& outcome);
   std::size_t ShortestStepper() const;
