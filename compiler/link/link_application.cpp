@@ -42,10 +42,26 @@ runtime::ValueOverride ToOverride(const Settable& settable, double value) {
   return {slot, settable.index, value};
 }
 
+// The state sets' states and choice inputs are the run's to set, not the user's.
+bool SetByStateSelection(const runtime::CompiledModel& model, Settable slot) {
+  if (slot.kind == Settable::Kind::Parameter) return false;
+  for (const runtime::StateSet& set : model.state_sets) {
+    const std::vector<std::uint32_t>& owned =
+        slot.kind == Settable::Kind::Input ? set.selection_inputs : set.state_unknowns;
+    if (std::find(owned.begin(), owned.end(), slot.index) != owned.end()) return true;
+  }
+  return false;
+}
+
 std::vector<std::string> SettableNames(const runtime::CompiledModel& model, const std::string& prefix) {
   std::vector<std::string> names;
-  for (const std::vector<std::string>* list : {&model.parameter_names, &model.unknown_names, &model.input_names}) {
-    for (const std::string& name : *list) names.push_back(prefix + name);
+  for (const auto& [list, kind] : {std::pair{&model.parameter_names, Settable::Kind::Parameter},
+                                   std::pair{&model.unknown_names, Settable::Kind::Unknown},
+                                   std::pair{&model.input_names, Settable::Kind::Input}}) {
+    for (std::size_t index = 0; index < list->size(); ++index) {
+      if (SetByStateSelection(model, {kind, static_cast<std::uint32_t>(index)})) continue;
+      names.push_back(prefix + (*list)[index]);
+    }
   }
   return names;
 }
@@ -278,6 +294,7 @@ std::vector<Settable> FindSettable(const runtime::CompiledModel& model, const st
     for (std::size_t index = 0; index < names->size(); ++index) {
       const std::string& candidate = (*names)[index];
       const Settable found{kind, static_cast<std::uint32_t>(index)};
+      if (SetByStateSelection(model, found)) continue;
       if (candidate == name) return {found};
       if (candidate.compare(0, element_prefix.size(), element_prefix) == 0) slots.push_back(found);
     }
