@@ -29,22 +29,26 @@ std::uint32_t DerivativeGraph::Level(std::uint32_t e) const {
 namespace {
 
 // Depth-first augmenting path over highest derivatives, iterative so that a
-// long chain of equations cannot overflow the stack.
+// long chain of equations cannot overflow the stack. Colours are stamps of
+// the current search, so a search costs what it visits, not the graph's size.
 class Augmenter {
  public:
   Augmenter(const DerivativeGraph& graph, std::vector<std::uint32_t>& equation_of_variable)
       : graph_(graph), equation_of_variable_(equation_of_variable) {}
 
   bool Augment(std::uint32_t root) {
-    equation_colored_.assign(graph_.equation_count(), false);
-    variable_colored_.assign(graph_.variable_count(), false);
+    ++search_;
+    equation_stamp_.resize(graph_.equation_count(), 0);
+    variable_stamp_.resize(graph_.variable_count(), 0);
+    colored_equations_.clear();
+    colored_variables_.clear();
     struct Frame {
       std::uint32_t equation;
       std::size_t next;  // position in the equation's incidence
       std::uint32_t via;  // the variable that led here, kNoDerivative at the root
     };
     std::vector<Frame> stack{{root, 0, kNoDerivative}};
-    equation_colored_[root] = true;
+    ColorEquation(root);
     while (!stack.empty()) {
       Frame& frame = stack.back();
       const std::vector<std::uint32_t>& row = graph_.incidence[frame.equation];
@@ -59,11 +63,12 @@ class Augmenter {
       bool descended = false;
       while (frame.next < row.size()) {
         std::uint32_t v = row[frame.next++];
-        if (!graph_.highest(v) || variable_colored_[v]) continue;
-        variable_colored_[v] = true;
+        if (!graph_.highest(v) || variable_stamp_[v] == search_) continue;
+        variable_stamp_[v] = search_;
+        colored_variables_.push_back(v);
         std::uint32_t next = equation_of_variable_[v];
-        if (equation_colored_[next]) continue;
-        equation_colored_[next] = true;
+        if (equation_stamp_[next] == search_) continue;
+        ColorEquation(next);
         stack.push_back({next, 0, v});
         descended = true;
         break;
@@ -73,21 +78,25 @@ class Augmenter {
     return false;
   }
 
-  std::vector<std::uint32_t> ColoredEquations() const { return Colored(equation_colored_); }
-  std::vector<std::uint32_t> ColoredVariables() const { return Colored(variable_colored_); }
+  // The equations and variables the last failed search visited, ascending.
+  std::vector<std::uint32_t> ColoredEquations() const { return Sorted(colored_equations_); }
+  std::vector<std::uint32_t> ColoredVariables() const { return Sorted(colored_variables_); }
 
  private:
-  static std::vector<std::uint32_t> Colored(const std::vector<bool>& colored) {
-    std::vector<std::uint32_t> items;
-    for (std::uint32_t i = 0; i < colored.size(); ++i) {
-      if (colored[i]) items.push_back(i);
-    }
+  void ColorEquation(std::uint32_t e) {
+    equation_stamp_[e] = search_;
+    colored_equations_.push_back(e);
+  }
+  static std::vector<std::uint32_t> Sorted(std::vector<std::uint32_t> items) {
+    std::sort(items.begin(), items.end());
     return items;
   }
 
   const DerivativeGraph& graph_;
   std::vector<std::uint32_t>& equation_of_variable_;
-  std::vector<bool> equation_colored_, variable_colored_;
+  std::uint32_t search_ = 0;
+  std::vector<std::uint32_t> equation_stamp_, variable_stamp_;
+  std::vector<std::uint32_t> colored_equations_, colored_variables_;
 };
 
 // The derivative of equation `e`: it involves each variable of `e` and its derivative.
@@ -114,10 +123,10 @@ PantelidesResult RunPantelides(DerivativeGraph& graph, std::size_t max_different
   result.equation_of_variable.assign(graph.variable_count(), kNoDerivative);
   std::size_t differentiated = 0;
   const std::uint32_t model_equations = static_cast<std::uint32_t>(graph.equation_count());
+  Augmenter augmenter(graph, result.equation_of_variable);
   for (std::uint32_t k = 0; k < model_equations; ++k) {
     std::uint32_t e = k;
     while (true) {
-      Augmenter augmenter(graph, result.equation_of_variable);
       if (augmenter.Augment(e)) break;
       PantelidesStep step{e, augmenter.ColoredEquations(), augmenter.ColoredVariables()};
       differentiated += step.equations.size();
