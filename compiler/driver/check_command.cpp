@@ -188,7 +188,8 @@ std::string EndName(const ir::Program& program, const ir::Application& app, cons
   switch (end.kind) {
     case ir::VarKind::State: variables = &model.states; break;
     case ir::VarKind::Algebraic: variables = &model.algebraics; break;
-    case ir::VarKind::Input: variables = &model.inputs; break;
+    case ir::VarKind::Input:
+    case ir::VarKind::Discrete: variables = &model.inputs; break;
     case ir::VarKind::Parameter: variables = &model.parameters; break;
     case ir::VarKind::Output:
     case ir::VarKind::Var: break;

@@ -13,7 +13,9 @@
 
 namespace cdpm::ir {
 
-enum class VarKind : std::uint8_t { Parameter, Input, State, Algebraic, Output, Var };
+// Discrete: a value only events change, held in u as an input is (it lives
+// in ResolvedModel::inputs and Op::Input reads it).
+enum class VarKind : std::uint8_t { Parameter, Input, State, Algebraic, Output, Var, Discrete };
 
 struct Variable {
   std::string name;  // "theta", or "T[3]" for an array element
@@ -66,6 +68,41 @@ struct StateSetInfo {
   std::vector<int> dummy_preference;            // higher: rather a dummy
 };
 
+// One statement of a `when` block (docs/language.md "Events"). `value` is
+// read with the values before the event: sema has replaced pre(y) by y.
+struct WhenAction {
+  enum class Kind : std::uint8_t { Reinit, Assign, Terminate } kind = Kind::Reinit;
+  std::uint32_t target = 0;   // Reinit: into states; Assign: into inputs (a Discrete)
+  ExprId value = kNoExpr;     // Reinit, Assign
+  std::string reason;         // Terminate
+  SourceSpan span;
+  // After event lowering: the hidden output (into defined) that holds `value`.
+  std::uint32_t value_output = UINT32_MAX;
+};
+
+struct WhenClause {
+  ExprId condition = kNoExpr;  // truth-valued; after event lowering it reads relation memory only
+  std::vector<WhenAction> actions;
+  SourceSpan span;            // the `when` keyword to the closing brace
+  SourceSpan condition_span;
+  // After event lowering: the hidden output (into defined) that holds the condition.
+  std::uint32_t condition_output = UINT32_MAX;
+};
+
+// A relation that can switch while the model runs, after event lowering
+// (runtime::ZeroCrossing): the equations read its truth from the Discrete
+// input `memory_input`; the hidden output `function_output` is its crossing
+// function g (true for g > 0, or g >= 0 when not strict), or for a time
+// event the threshold time T (true for time_sign * (t - T) > 0 or >= 0).
+struct CrossingInfo {
+  std::uint32_t function_output = 0;  // into defined
+  std::uint32_t memory_input = 0;     // into inputs
+  bool strict = true;
+  double time_sign = 0;  // +1 or -1 for a time event, 0 for a state event
+  std::string text;      // the relation as written
+  SourceSpan span;
+};
+
 struct ResolvedModel {
   std::string name;
   std::string description;
@@ -80,6 +117,8 @@ struct ResolvedModel {
   std::vector<std::uint32_t> parameter_order;  // parameters in the order their defaults evaluate
   std::vector<Equation> equations;
   std::vector<StateSetInfo> state_sets;  // index reduction's run-time state choices
+  std::vector<WhenClause> when_clauses;  // in source order
+  std::vector<CrossingInfo> crossings;   // filled by event lowering
 };
 
 enum class SolverType : std::uint8_t { Auto, Ode, Dae };

@@ -247,6 +247,11 @@ class Linker {
         name = model.inputs.at(end.index).name;
         names = &code.input_names;
         break;
+      case ir::VarKind::Discrete:  // a source: the model holds it in u
+        name = model.inputs.at(end.index).name;
+        names = &code.input_names;
+        source = runtime::ResultColumn::Source::Input;
+        break;
       case ir::VarKind::Parameter:
       case ir::VarKind::Var: CDPM_UNREACHABLE("sema connects only outputs, states, algebraics and inputs");
     }

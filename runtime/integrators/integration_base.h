@@ -39,6 +39,10 @@ struct AdvanceReport {
   double time_reached = 0;
   std::size_t internal_steps = 0;
   std::size_t rejected_steps = 0;  // attempts that failed an error or convergence test and were retried
+  // Advance stopped at a located zero crossing (see IntegrationBase::Advance):
+  // the indices into model().crossings whose relation changes there.
+  bool crossing_found = false;
+  std::vector<std::uint32_t> crossed;
 };
 
 // The result of an integrator call: success, or a failure that says why.
@@ -70,6 +74,20 @@ class IntegrationBase {
   // (and yp). With `may_stop_early` (AdaptiveTimeStep) an adaptive algorithm
   // may stop at the end of its own step before `t_end`; report.time_reached
   // says where.
+  //
+  // Zero crossings (CompiledModel::crossings, docs/solvers.md "Events"): for
+  // a model with state crossings, an algorithm watches them over every step
+  // it takes. When a relation's live truth (its crossing function's sign)
+  // differs from the truth held in its memory slot in u, it locates the
+  // earliest such time t* in the step, to a tolerance tied to the step, stops
+  // there with the solution at t* in y (yp) and report.time_reached = t*,
+  // crossing_found set and the relations that change listed in `crossed`.
+  // t* is the right end of the final bracket: the crossed relations already
+  // have their new truth at t*. It never touches u: the caller handles the
+  // event, then calls Restart(t*) and Advance again. Time events are not
+  // searched for: the caller ends an Advance at their time. CrossingWatch
+  // (crossing_watch.h) does the watching and locating for an algorithm that
+  // can give its solution inside its last step.
   virtual Status Advance(double t_end, bool may_stop_early, AdvanceReport& report) = 0;
   // The size of the step an adaptive algorithm would take next, or 0 when it
   // has none yet or follows the TimeStep grid. With AdaptiveTimeStep the
@@ -81,7 +99,7 @@ class IntegrationBase {
   virtual void InputsChanged() {}
 
   // The component's y (and yp for a DAE) were changed at `t`, the time the
-  // last Advance reached (or t0), between sync steps: states switched by
+  // last Advance reached (or t0): states switched by
   // dynamic state selection, or an event's new values. Continue from them as
   // from a new start at `t`, forgetting every history kept from the old values
   // (SUNDIALS' multistep history, odeint's step taken beyond `t` and its

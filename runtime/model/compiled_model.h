@@ -40,8 +40,9 @@ struct SparsityPattern {
 };
 
 struct ResultColumn {
-  enum class Source : std::uint8_t { Unknown, Output } source = Source::Unknown;
-  std::uint32_t index = 0;  // into y, or into out
+  // Input: a discrete variable, which the model holds in u (ZeroCrossing, WhenClause).
+  enum class Source : std::uint8_t { Unknown, Output, Input } source = Source::Unknown;
+  std::uint32_t index = 0;  // into y, out or u
   std::string name;
 };
 
@@ -75,6 +76,49 @@ struct StateSet {
   std::vector<int> dummy_preference;  // n
   std::size_t state_count() const { return state_unknowns.size(); }
   std::size_t candidate_count() const { return candidate_names.size(); }
+};
+
+// Events (docs/language.md "Events", docs/abi.md "Models with events").
+// Every relation that can switch while the model runs (in a `when` condition,
+// or in a continuous equation outside noEvent) reads its truth value from a
+// memory slot in u, held between events, so that every evaluation between two
+// events sees the same relations and the equations stay smooth. Its crossing
+// function g, an output, says where the truth would change: the relation holds
+// for g > 0 (strict) or g >= 0. A relation between `time` and values that only
+// events change (parameters, discretes) is a time event: its output is the
+// threshold time T instead, and the relation holds for time_sign * (t - T) > 0
+// (or >= 0), so right after T it holds exactly when time_sign > 0.
+struct ZeroCrossing {
+  std::uint32_t function_output = 0;  // out position of g, or of T for a time event
+  std::uint32_t memory_input = 0;     // u position of the truth value the evaluation reads: 1 or 0
+  bool strict = true;
+  double time_sign = 0;  // +1 or -1 for a time event; 0 for a state event
+  std::string text;      // the relation as written: "h < 0"
+  std::string location;  // "ball.cdpm:9:10" ("" when unknown)
+  bool time_event() const { return time_sign != 0; }
+};
+
+// One assignment of a `when` block. Its value is an output the evaluation
+// computes from the values before the event (every read in a `when` block is
+// one), so between events it may be undefined: the runtime does not check
+// action values for NaN until the event uses them.
+struct WhenAction {
+  enum class Kind : std::uint8_t { Reinit, Assign } kind = Kind::Reinit;
+  std::uint32_t target = 0;        // Reinit: y position of the state; Assign: u position of the discrete
+  std::uint32_t value_output = 0;  // out position of the new value
+  std::string target_name;         // "v", "mode"
+};
+
+// `when C { ... }`: fires when C becomes true. Its condition, an output (1
+// while C holds, else 0), is computed from the relations' memory slots, so it
+// changes only at events.
+struct WhenClause {
+  std::uint32_t condition_output = 0;
+  std::vector<WhenAction> actions;
+  bool terminates = false;        // the block calls terminate(reason)
+  std::string terminate_reason;
+  std::string text;      // "when h < 0"
+  std::string location;  // "ball.cdpm:9:5"
 };
 
 // An algebraic loop solved by Newton inside ode_rhs, as a failure names it.
@@ -123,6 +167,11 @@ struct CompiledModel {
   DaeSparseJacobianFn dae_sparse_jacobian = nullptr;
   SparsityPattern jacobian_pattern;
   std::vector<StateSet> state_sets;  // empty unless index reduction needed a run-time state choice
+  std::vector<ZeroCrossing> crossings;   // empty for a model without events
+  std::vector<WhenClause> when_clauses;
+  // u positions of the discrete variables (changed only by events), in declaration order.
+  std::vector<std::uint32_t> discrete_inputs;
+  bool has_events() const { return !crossings.empty() || !when_clauses.empty(); }
 
   std::shared_ptr<const void> code_owner;  // keeps generated code alive as long as the model
 };
