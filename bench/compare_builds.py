@@ -7,7 +7,7 @@ machine's load affects both alike; each time is the median over the rounds.
 A ratio above 1 means the new build is slower. Times are CPU times, except
 for benchmarks that time themselves (manual_time), whose wall time is used.
 
-usage: bench/compare_builds.py OLD_DIR NEW_DIR [--rounds N] [--filter REGEX]
+usage: bench/compare_builds.py OLD_DIR NEW_DIR [--rounds N] [--filter TEXT]
 OLD_DIR and NEW_DIR each hold the benchmark executables (a build's bench/*/
 folders, or a flat copy of them).
 """
@@ -60,7 +60,7 @@ def main():
     parser.add_argument("old")
     parser.add_argument("new")
     parser.add_argument("--rounds", type=int, default=3)
-    parser.add_argument("--filter", default=None, help="only executables whose name matches")
+    parser.add_argument("--filter", default=None, help="only executables whose name contains TEXT")
     options = parser.parse_args()
 
     ratios = []
