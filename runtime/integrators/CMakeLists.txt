@@ -2,6 +2,7 @@ add_library(cdpm_integrators
   registry.cpp
   solver_failure.cpp
   linear_algebra_memory.cpp
+  crossing_watch.cpp
   fixed_step_algorithm.cpp
   euler.cpp
   heun.cpp

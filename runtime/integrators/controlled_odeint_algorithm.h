@@ -6,12 +6,16 @@
 // scratch state, so that a step that turns out non-finite leaves the last
 // good state in the component. The steppers keep no derivative between steps
 // (Cash-Karp and Fehlberg are not first-same-as-last), so a restart only moves
-// the time.
+// the time. A step over which a state crossing changes is taken again from
+// its start by the error stepper alone, with h = t - t_start for each trial
+// time t of the CrossingWatch: the located point is the method's own solution.
 
 #include <boost/numeric/odeint.hpp>
 
 #include <algorithm>
+#include <utility>
 
+#include "runtime/integrators/crossing_watch.h"
 #include "runtime/integrators/odeint_support.h"
 
 namespace cdpm::runtime {
@@ -28,6 +32,9 @@ class ControlledOdeintAlgorithm final : public IntegrationBase {
     t_ = t0;
     max_step_ = EffectiveMaxStep(properties, limits);
     y_next_.assign(component.size(), 0.0);
+    y_before_step_.assign(component.size(), 0.0);
+    watch_ = CrossingWatch(component);
+    armed_ = false;
     stepper_ = boost::numeric::odeint::make_controlled(properties.absolute_tolerance, properties.relative_tolerance,
                                                        max_step_, ErrorStepper());
     try {
@@ -40,7 +47,13 @@ class ControlledOdeintAlgorithm final : public IntegrationBase {
 
   Status Advance(double t_end, bool may_stop_early, AdvanceReport& report) override {
     report.internal_steps = 0;
+    report.crossing_found = false;
+    report.crossed.clear();
     try {
+      if (watch_.watching() && !armed_ && t_ < t_end) {
+        if (int status = watch_.Arm(t_, component_->y.data(), nullptr)) throw odeint_support::ModelEvaluationError{status, t_};
+        armed_ = true;
+      }
       while (t_ < t_end) {
         if (report.internal_steps == odeint_support::kMaxStepsPerSync) {
           report.time_reached = t_;
@@ -51,6 +64,13 @@ class ControlledOdeintAlgorithm final : public IntegrationBase {
           return status;
         }
         ++report.internal_steps;
+        if (watch_.watching()) {
+          bool changed = false;
+          if (int status = watch_.Check(t_, component_->y.data(), nullptr, changed)) {
+            throw odeint_support::ModelEvaluationError{status, t_};
+          }
+          if (changed) return StopAtCrossing(report);
+        }
         if (may_stop_early) break;
       }
     } catch (const odeint_support::ModelEvaluationError& error) {
@@ -66,9 +86,13 @@ class ControlledOdeintAlgorithm final : public IntegrationBase {
 
   double NextStepSize() const override { return dt_; }
 
+  // The memories of the crossings may have changed with the inputs.
+  void InputsChanged() override { armed_ = false; }
+
   Status Restart(double t) override {
     if (component_ == nullptr) return Failure(Info(), t, "Restart was called without a successful Initialize", "");
     t_ = t;
+    armed_ = false;
     return Status::Ok();
   }
 
@@ -82,6 +106,8 @@ class ControlledOdeintAlgorithm final : public IntegrationBase {
       const bool lands_on_boundary = dt_ >= remaining;
       double dt = lands_on_boundary ? remaining : dt_;
       const double t_before = t_;
+      if (watch_.watching()) std::copy(y.begin(), y.end(), y_before_step_.begin());
+      step_start_ = t_;
       if (stepper_.try_step(odeint_support::ModelSystem(*component_), y, t_, y_next_, dt) ==
           controlled_step_result::success) {
         if (!odeint_support::AllFinite(y_next_)) {
@@ -102,10 +128,34 @@ class ControlledOdeintAlgorithm final : public IntegrationBase {
     }
   }
 
+  // Inside Advance's try: odeint and the model throw.
+  Status StopAtCrossing(AdvanceReport& report) {
+    LocatedCrossing located;
+    const int status = watch_.Locate(
+        [&](double t, std::vector<double>& y, std::vector<double>&) {
+          stepper_.stepper().do_step(odeint_support::ModelSystem(*component_), y_before_step_, step_start_, y,
+                                     t - step_start_);
+          return kModelOk;
+        },
+        located);
+    if (status != kModelOk) throw odeint_support::ModelEvaluationError{status, step_start_};
+    std::copy(watch_.located_y().begin(), watch_.located_y().end(), component_->y.begin());
+    t_ = located.time;
+    armed_ = false;
+    report.time_reached = t_;
+    report.crossing_found = true;
+    report.crossed = std::move(located.crossed);
+    return Status::Ok();
+  }
+
   using Controlled = typename boost::numeric::odeint::result_of::make_controlled<ErrorStepper>::type;
   Controlled stepper_;
   ModelInstance* component_ = nullptr;
   std::vector<double> y_next_;
+  std::vector<double> y_before_step_;  // with crossings watched: the start of the last step
+  double step_start_ = 0;
+  CrossingWatch watch_;
+  bool armed_ = false;  // the watch's left end is the current time
   double t_ = 0;
   double dt_ = 0;
   double max_step_ = 0;

@@ -5,8 +5,11 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <algorithm>
+#include <utility>
 
+#include "cdpm/check.h"
 #include "runtime/integrators/solver_failure.h"
+#include "runtime/integrators/sundials_crossings.h"
 
 namespace cdpm::runtime {
 
@@ -21,6 +24,10 @@ constexpr PropertySetters kCvodeSetters{"CVode", CVodeSStolerances, CVodeSetMaxN
 
 constexpr StepCalls kCvodeStepCalls{CVodeGetReturnFlagName, CVodeSetStopTime, "CVodeSetStopTime", CVodeGetNumSteps,
                                     "CVodeGetNumSteps", CV_TSTOP_RETURN};
+
+constexpr RootModes kCvodeRootModes{CV_NORMAL, CV_ONE_STEP, CV_ROOT_RETURN, CV_TSTOP_RETURN};
+
+constexpr const char* kWatchRemedy = "set MaxTimeStep, or check the model where it divides, takes sqrt or log";
 
 constexpr MethodRemedies kAdamsRemedies{
     "increase MaxNumSteps, or try CvodeBDF or Rosenbrock4 for stiff problems",
@@ -69,6 +76,11 @@ int CvodeAlgorithm::Rhs(realtype t, N_Vector y, N_Vector ydot, void* record) {
   return RecordModelStatus(callback, status, t);
 }
 
+int CvodeAlgorithm::Roots(realtype t, N_Vector y, realtype* g, void* record) {
+  CallbackRecord& callback = RecordOf(record);
+  return RecordModelStatus(callback, callback.watch->Functions(t, N_VGetArrayPointer(y), nullptr, g), t);
+}
+
 int CvodeAlgorithm::DenseJacobian(realtype t, N_Vector y, N_Vector, SUNMatrix jac, void* record, N_Vector, N_Vector,
                                   N_Vector) {
   CallbackRecord& callback = RecordOf(record);
@@ -105,6 +117,7 @@ Status CvodeAlgorithm::Initialize(ModelInstance& component, double t0, const Pro
   }
   const double max_step = EffectiveMaxStep(properties, limits);
   ReleaseSolver();
+  watch_ = CrossingWatch();
   if (Status start = StartRun(Info(), component, t0, properties, max_step, run_); !start.ok() || run_.stateless) {
     return start;
   }
@@ -113,6 +126,12 @@ Status CvodeAlgorithm::Initialize(ModelInstance& component, double t0, const Pro
   context_ = CreateContext(check);
   if (!check.ok()) return check.status();
   y_ = CreateVector(component.y, context_.get(), check);
+  watch_ = CrossingWatch(component);
+  armed_ = false;
+  if (watch_.watching()) {
+    run_.record.watch = &watch_;
+    interpolated_ = CreateVector(component.y, context_.get(), check);
+  }
   if (!check.ok()) return check.status();
   memory_.reset(CVodeCreate(method_, context_.get()));
   check.NotNull(memory_.get(), "CVodeCreate");
@@ -122,6 +141,7 @@ Status CvodeAlgorithm::Initialize(ModelInstance& component, double t0, const Pro
   check(CVodeSetErrHandlerFn(cvode, StoreErrorMessage, &run_.record), "CVodeSetErrHandlerFn");
   check(CVodeInit(cvode, Rhs, t0, y_.get()), "CVodeInit");
   check(CVodeSetUserData(cvode, &run_.record), "CVodeSetUserData");
+  if (watch_.watching()) check(CVodeRootInit(cvode, static_cast<int>(watch_.size()), Roots), "CVodeRootInit");
   ApplyProperties(kCvodeSetters, cvode, properties, method_max_order_, max_step, check);
   if (check.ok()) AttachLinearSolver(check);
   if (method_ == CV_BDF) {
@@ -137,16 +157,40 @@ double CvodeAlgorithm::NextStepSize() const {
 
 Status CvodeAlgorithm::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
   void* cvode = memory_.get();
-  return AdvanceRun(
+  report.crossing_found = false;
+  report.crossed.clear();
+  ModelInstance* component = run_.record.component;
+  double* y = y_ ? N_VGetArrayPointer(y_.get()) : nullptr;
+  if (watch_.watching() && cvode != nullptr && !armed_ && t_end > run_.t) {
+    if (int status = watch_.Arm(run_.t, y, nullptr)) return ModelFailure(Info(), run_.t, status, *component, kWatchRemedy);
+    armed_ = true;
+  }
+  CrossingOutcome outcome;
+  auto step = [&](int mode, realtype& t_reached) { return CVode(cvode, t_end, y_.get(), &t_reached, mode); };
+  auto interpolate = [&](double t, std::vector<double>& values, std::vector<double>&) {
+    CDPM_CHECK(CVodeGetDky(cvode, t, 0, interpolated_.get()) == CV_SUCCESS, "a crossing is located inside the last step");
+    const double* solution = N_VGetArrayPointer(interpolated_.get());
+    std::copy(solution, solution + component->size(), values.begin());
+    return static_cast<int>(kModelOk);
+  };
+  Status status = AdvanceRun(
       Info(), kCvodeStepCalls, cvode, run_, t_end, report,
       [&](realtype& t_reached) {
-        return CVode(cvode, t_end, y_.get(), &t_reached, may_stop_early ? CV_ONE_STEP : CV_NORMAL);
+        if (!watch_.watching()) return step(may_stop_early ? CV_ONE_STEP : CV_NORMAL, t_reached);
+        return SolveWatchingCrossings(watch_, kCvodeRootModes, may_stop_early, step, t_reached, y, nullptr,
+                                      component->size(), interpolate, outcome);
       },
-      [&] {
-        const double* solution = N_VGetArrayPointer(y_.get());
-        std::copy(solution, solution + run_.record.component->size(), run_.record.component->y.begin());
-      },
-      [&](int flag, double t) { return SolverFailure(flag, t); });
+      [&] { std::copy(y, y + component->size(), component->y.begin()); },
+      [&](int flag, double t) {
+        if (flag == kWatchFailed) return ModelFailure(Info(), outcome.model_time, outcome.model_status, *component, kWatchRemedy);
+        return SolverFailure(flag, t);
+      });
+  if (status.ok() && outcome.found) {
+    report.crossing_found = true;
+    report.crossed = std::move(outcome.located.crossed);
+    armed_ = false;
+  }
+  return status;
 }
 
 Status CvodeAlgorithm::Restart(double t) {
@@ -160,6 +204,7 @@ Status CvodeAlgorithm::Restart(double t) {
   SetupCheck check(Info(), t, CVodeGetReturnFlagName);
   check(CVodeReInit(memory_.get(), t, y_.get()), "CVodeReInit");
   if (check.ok()) run_.t = t;
+  armed_ = false;
   return check.status();
 }
 
@@ -167,6 +212,7 @@ void CvodeAlgorithm::ReleaseSolver() {
   memory_.reset();
   linear_system_.solver.reset();
   linear_system_.matrix.reset();
+  interpolated_.reset();
   y_.reset();
   context_.reset();
 }

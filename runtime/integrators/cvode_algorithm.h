@@ -9,6 +9,9 @@
 // Linear solver: dense with the model's Jacobian (CVODE's difference quotient
 // when it has none), or KLU when sundials_support::UsesSparseLinearSolver says
 // the model is large and sparse.
+//
+// State crossings: CVodeRootInit with their functions, only for a model that
+// has them (sundials_crossings.h).
 
 #include <sundials/sundials_types.h>
 
@@ -28,6 +31,8 @@ class CvodeAlgorithm final : public IntegrationBase {
   double NextStepSize() const override;
   // CVodeReInit from the component's y.
   Status Restart(double t) override;
+  // The memories of the crossings may have changed with the inputs.
+  void InputsChanged() override { armed_ = false; }
 
  private:
   struct MemoryDeleter {
@@ -39,6 +44,7 @@ class CvodeAlgorithm final : public IntegrationBase {
                            N_Vector);
   static int SparseJacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix jac, void* record, N_Vector, N_Vector,
                             N_Vector);
+  static int Roots(realtype t, N_Vector y, realtype* g, void* record);
 
   void AttachLinearSolver(sundials_support::SetupCheck& check);
   // Frees the SUNDIALS objects of an earlier Initialize, CVODE's memory first.
@@ -49,9 +55,12 @@ class CvodeAlgorithm final : public IntegrationBase {
   const AlgorithmInfo* info_;
   int method_max_order_;
   sundials_support::SolverRun run_;
+  CrossingWatch watch_;
+  bool armed_ = false;  // the watch's left end is the current time
   // Declared so that CVODE's memory is freed first and the context last.
   sundials_support::Context context_;
   sundials_support::Vector y_;
+  sundials_support::Vector interpolated_;  // CVodeGetDky's result, with crossings only
   sundials_support::LinearSystem linear_system_;
   std::unique_ptr<void, MemoryDeleter> memory_;
 };

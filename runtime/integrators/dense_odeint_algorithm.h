@@ -9,8 +9,10 @@
 #include <boost/numeric/odeint.hpp>
 
 #include <algorithm>
+#include <utility>
 #include <optional>
 
+#include "runtime/integrators/crossing_watch.h"
 #include "runtime/integrators/odeint_support.h"
 
 namespace cdpm::runtime {
@@ -20,6 +22,11 @@ namespace cdpm::runtime {
 template <typename Traits>
 class DenseOdeintAlgorithm final : public IntegrationBase {
  public:
+  // Points inside a step where the crossings are checked on the dense output,
+  // besides its end: each costs one model evaluation. DifferentialEquations.jl
+  // checks 10 by default; 4 keep the cost below one step of DormandPrince.
+  static constexpr int kInteriorChecks = 4;
+
   const AlgorithmInfo& Info() const override { return Traits::Info(); }
 
   Status Initialize(ModelInstance& component, double t0, const Properties& properties,
@@ -30,6 +37,10 @@ class DenseOdeintAlgorithm final : public IntegrationBase {
     const double max_step = EffectiveMaxStep(properties, limits);
     stepper_.emplace(Traits::MakeStepper(properties, max_step));
     system_.emplace(Traits::MakeSystem(component));
+    watch_ = CrossingWatch(component);
+    armed_ = false;
+    restart_ = false;
+    watch_y_.assign(component.size(), 0.0);
     try {
       stepper_->initialize(Traits::ToState(component.y), t0,
                            odeint_support::InitialStepSize(component, t0, component.y, properties, max_step,
@@ -42,6 +53,8 @@ class DenseOdeintAlgorithm final : public IntegrationBase {
 
   Status Advance(double t_end, bool may_stop_early, AdvanceReport& report) override {
     report.internal_steps = 0;
+    report.crossing_found = false;
+    report.crossed.clear();
     // Rosenbrock4's error norm of an empty state is not a number: with no unknowns, time alone moves on.
     if (component_->size() == 0) {
       t_ = std::max(t_, t_end);
@@ -53,6 +66,17 @@ class DenseOdeintAlgorithm final : public IntegrationBase {
       if (restart_) {
         stepper_->initialize(Traits::ToState(component_->y), t_, stepper_->current_time_step());
         restart_ = false;
+        armed_ = false;
+      }
+      if (watch_.watching()) {
+        if (!armed_ && t_end > t_) {
+          if (int status = watch_.Arm(t_, component_->y.data(), nullptr)) {
+            throw odeint_support::ModelEvaluationError{status, t_};
+          }
+          armed_ = true;
+        }
+        // The rest of a step taken by an earlier Advance.
+        if (stepper_->current_time() > t_ && WatchStep(t_end, report)) return Status::Ok();
       }
       while (stepper_->current_time() < t_end) {
         if (may_stop_early && stepper_->current_time() > t_) break;  // a step beyond t_ is already there
@@ -63,6 +87,8 @@ class DenseOdeintAlgorithm final : public IntegrationBase {
         if (odeint_support::StepUnderflow(step_end, step_end - step_start)) {
           return odeint_support::Underflow(Info(), step_start, step_end - step_start);
         }
+        step_start_ = step_start;
+        if (watch_.watching() && WatchStep(t_end, report)) return Status::Ok();
       }
     } catch (const odeint_support::ModelEvaluationError& error) {
       return odeint_support::FromModelError(Info(), error, *component_);
@@ -94,6 +120,49 @@ class DenseOdeintAlgorithm final : public IntegrationBase {
   }
 
  private:
+  // Watches the last step [step_start_, current_time()] from the watch's left
+  // end up to t_end. On a change it stops there: the located solution in the
+  // component, t_ and the report at t*, and the step beyond t* forgotten.
+  // Returns whether it stopped. Throws ModelEvaluationError.
+  bool WatchStep(double t_end, AdvanceReport& report) {
+    const double step_end = stepper_->current_time();
+    const double until = std::min(step_end, t_end);
+    const double width = step_end - step_start_;
+    bool changed = false;
+    for (int point = 1; point <= kInteriorChecks + 1 && !changed; ++point) {
+      double t = point == kInteriorChecks + 1 ? until : step_start_ + width * point / (kInteriorChecks + 1);
+      if (t <= watch_.left_time()) continue;
+      t = std::min(t, until);
+      if (int status = SolutionAt(t, watch_y_)) throw odeint_support::ModelEvaluationError{status, t};
+      if (int status = watch_.Check(t, watch_y_.data(), nullptr, changed)) {
+        throw odeint_support::ModelEvaluationError{status, t};
+      }
+      if (t == until) break;
+    }
+    if (!changed) return false;
+    LocatedCrossing located;
+    const int status =
+        watch_.Locate([&](double t, std::vector<double>& y, std::vector<double>&) { return SolutionAt(t, y); },
+                      located);
+    if (status != kModelOk) throw odeint_support::ModelEvaluationError{status, step_start_};
+    std::copy(watch_.located_y().begin(), watch_.located_y().end(), component_->y.begin());
+    t_ = located.time;
+    restart_ = true;
+    armed_ = false;
+    report.time_reached = t_;
+    report.crossing_found = true;
+    report.crossed = std::move(located.crossed);
+    return true;
+  }
+
+  // The dense output at t inside the last step.
+  int SolutionAt(double t, std::vector<double>& y) {
+    typename Traits::State state = stepper_->current_state();
+    stepper_->calc_state(t, state);
+    Traits::CopyOut(state, y);
+    return kModelOk;
+  }
+
   // Names the first unknown that is no longer finite.
   Status NonFiniteState(double step_start) const {
     std::vector<double> state(component_->size());
@@ -106,6 +175,10 @@ class DenseOdeintAlgorithm final : public IntegrationBase {
   ModelInstance* component_ = nullptr;
   double t_ = 0;
   bool restart_ = false;
+  double step_start_ = 0;  // where the last step began
+  CrossingWatch watch_;
+  bool armed_ = false;  // the watch's left end is where no crossing changed
+  std::vector<double> watch_y_;
 };
 
 // The Traits parts every std::vector-based stepper shares.

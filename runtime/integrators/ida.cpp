@@ -6,7 +6,8 @@
 // with the stop time at the boundary and keep the step size and order from one
 // sync step to the next. Linear solver
 // as for CVODE: dense with the model's Jacobian (or IDA's difference quotient),
-// KLU for large sparse models.
+// KLU for large sparse models. State crossings: IDARootInit with their
+// functions, only for a model that has them (sundials_crossings.h).
 
 #include <ida/ida.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -15,9 +16,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "runtime/integrators/builtin_algorithms.h"
+#include "cdpm/check.h"
 #include "runtime/integrators/solver_failure.h"
+#include "runtime/integrators/sundials_crossings.h"
 #include "runtime/integrators/sundials_support.h"
 
 namespace cdpm::runtime {
@@ -45,6 +49,10 @@ constexpr PropertySetters kIdaSetters{"IDA", IDASStolerances, IDASetMaxNumSteps,
 
 constexpr StepCalls kIdaStepCalls{IDAGetReturnFlagName, IDASetStopTime, "IDASetStopTime", IDAGetNumSteps, "IDAGetNumSteps",
                                   IDA_TSTOP_RETURN};
+
+constexpr RootModes kIdaRootModes{IDA_NORMAL, IDA_ONE_STEP, IDA_ROOT_RETURN, IDA_TSTOP_RETURN};
+
+constexpr const char* kWatchRemedy = "set MaxTimeStep, or check the model where it divides, takes sqrt or log";
 
 constexpr MethodRemedies kIdaRemedies{
     "increase MaxNumSteps", "lower MinTimeStep, set MaxTimeStep or loosen the tolerances",
@@ -91,6 +99,8 @@ class Ida final : public IntegrationBase {
   Status Advance(double t_end, bool may_stop_early, AdvanceReport& report) override;
   double NextStepSize() const override;
   Status Restart(double t) override;
+  // The memories of the crossings may have changed with the inputs.
+  void InputsChanged() override { armed_ = false; }
 
  private:
   struct MemoryDeleter {
@@ -98,6 +108,7 @@ class Ida final : public IntegrationBase {
   };
 
   static int Residual(realtype t, N_Vector y, N_Vector yp, N_Vector res, void* record);
+  static int Roots(realtype t, N_Vector y, N_Vector yp, realtype* g, void* record);
   static int DenseJacobian(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix jac, void* record,
                            N_Vector, N_Vector, N_Vector);
   static int SparseJacobian(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix jac, void* record,
@@ -114,10 +125,13 @@ class Ida final : public IntegrationBase {
   std::string SingularReason() const;
 
   SolverRun run_;
+  CrossingWatch watch_;
+  bool armed_ = false;  // the watch's left end is the current time
   double time_step_ = 0;  // IDACalcIC's first output time is one TimeStep ahead
   // Declared so that IDA's memory is freed first and the context last.
   Context context_;
   Vector y_, yp_, id_;
+  Vector interpolated_y_, interpolated_yp_;  // IDAGetDky's results, with crossings only
   LinearSystem linear_system_;
   std::unique_ptr<void, MemoryDeleter> memory_;
 };
@@ -127,6 +141,12 @@ int Ida::Residual(realtype t, N_Vector y, N_Vector yp, N_Vector res, void* recor
   const int status = callback.component->Residual(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp),
                                                   N_VGetArrayPointer(res));
   return RecordModelStatus(callback, status, t);
+}
+
+int Ida::Roots(realtype t, N_Vector y, N_Vector yp, realtype* g, void* record) {
+  CallbackRecord& callback = RecordOf(record);
+  return RecordModelStatus(callback, callback.watch->Functions(t, N_VGetArrayPointer(y), N_VGetArrayPointer(yp), g),
+                           t);
 }
 
 int Ida::DenseJacobian(realtype t, realtype cj, N_Vector y, N_Vector yp, N_Vector, SUNMatrix jac, void* record,
@@ -163,6 +183,8 @@ void Ida::ReleaseSolver() {
   memory_.reset();
   linear_system_.solver.reset();
   linear_system_.matrix.reset();
+  interpolated_yp_.reset();
+  interpolated_y_.reset();
   id_.reset();
   yp_.reset();
   y_.reset();
@@ -176,6 +198,7 @@ Status Ida::Initialize(ModelInstance& component, double t0, const Properties& pr
   }
   const double max_step = EffectiveMaxStep(properties, limits);
   ReleaseSolver();
+  watch_ = CrossingWatch();
   if (Status start = StartRun(Info(), component, t0, properties, max_step, run_); !start.ok() || run_.stateless) {
     return start;
   }
@@ -186,6 +209,13 @@ Status Ida::Initialize(ModelInstance& component, double t0, const Properties& pr
   y_ = CreateVector(component.y, context_.get(), check);
   yp_ = CreateVector(component.yp, context_.get(), check);
   id_ = CreateVector(DifferentialIds(component), context_.get(), check);
+  watch_ = CrossingWatch(component);
+  armed_ = false;
+  if (watch_.watching()) {
+    run_.record.watch = &watch_;
+    interpolated_y_ = CreateVector(component.y, context_.get(), check);
+    interpolated_yp_ = CreateVector(component.yp, context_.get(), check);
+  }
   if (!check.ok()) return check.status();
   memory_.reset(IDACreate(context_.get()));
   check.NotNull(memory_.get(), "IDACreate");
@@ -196,6 +226,7 @@ Status Ida::Initialize(ModelInstance& component, double t0, const Properties& pr
   check(IDAInit(ida, Residual, t0, y_.get(), yp_.get()), "IDAInit");
   check(IDASetUserData(ida, &run_.record), "IDASetUserData");
   check(IDASetId(ida, id_.get()), "IDASetId");
+  if (watch_.watching()) check(IDARootInit(ida, static_cast<int>(watch_.size()), Roots), "IDARootInit");
   ApplyProperties(kIdaSetters, ida, properties, kIdaMaxOrder, max_step, check);
   if (check.ok()) AttachLinearSolver(check);
   if (!check.ok()) return check.status();
@@ -216,6 +247,7 @@ Status Ida::Restart(double t) {
   check(IDAReInit(memory_.get(), t, y_.get(), yp_.get()), "IDAReInit");
   if (!check.ok()) return check.status();
   run_.t = t;
+  armed_ = false;
   return ConsistentStart(t, t + time_step_);
 }
 
@@ -290,12 +322,46 @@ double Ida::NextStepSize() const {
 
 Status Ida::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
   void* ida = memory_.get();
-  return AdvanceRun(
+  report.crossing_found = false;
+  report.crossed.clear();
+  ModelInstance* component = run_.record.component;
+  double* y = y_ ? N_VGetArrayPointer(y_.get()) : nullptr;
+  double* yp = yp_ ? N_VGetArrayPointer(yp_.get()) : nullptr;
+  if (watch_.watching() && ida != nullptr && !armed_ && t_end > run_.t) {
+    if (int status = watch_.Arm(run_.t, y, yp)) return ModelFailure(Info(), run_.t, status, *component, kWatchRemedy);
+    armed_ = true;
+  }
+  CrossingOutcome outcome;
+  auto step = [&](int mode, realtype& t_reached) {
+    return IDASolve(ida, t_end, &t_reached, y_.get(), yp_.get(), mode);
+  };
+  auto interpolate = [&](double t, std::vector<double>& values, std::vector<double>& derivatives) {
+    CDPM_CHECK(IDAGetDky(ida, t, 0, interpolated_y_.get()) == IDA_SUCCESS, "a crossing is located inside the last step");
+    CDPM_CHECK(IDAGetDky(ida, t, 1, interpolated_yp_.get()) == IDA_SUCCESS, "a crossing is located inside the last step");
+    const double* solution = N_VGetArrayPointer(interpolated_y_.get());
+    const double* derivative = N_VGetArrayPointer(interpolated_yp_.get());
+    std::copy(solution, solution + component->size(), values.begin());
+    std::copy(derivative, derivative + component->size(), derivatives.begin());
+    return static_cast<int>(kModelOk);
+  };
+  Status status = AdvanceRun(
       Info(), kIdaStepCalls, ida, run_, t_end, report,
       [&](realtype& t_reached) {
-        return IDASolve(ida, t_end, &t_reached, y_.get(), yp_.get(), may_stop_early ? IDA_ONE_STEP : IDA_NORMAL);
+        if (!watch_.watching()) return step(may_stop_early ? IDA_ONE_STEP : IDA_NORMAL, t_reached);
+        return SolveWatchingCrossings(watch_, kIdaRootModes, may_stop_early, step, t_reached, y, yp, component->size(),
+                                      interpolate, outcome);
       },
-      [&] { CopyOut(); }, [&](int flag, double t) { return SolverFailure(flag, t); });
+      [&] { CopyOut(); },
+      [&](int flag, double t) {
+        if (flag == kWatchFailed) return ModelFailure(Info(), outcome.model_time, outcome.model_status, *component, kWatchRemedy);
+        return SolverFailure(flag, t);
+      });
+  if (status.ok() && outcome.found) {
+    report.crossing_found = true;
+    report.crossed = std::move(outcome.located.crossed);
+    armed_ = false;
+  }
+  return status;
 }
 
 std::string Ida::SingularReason() const {

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "runtime/integrators/crossing_watch.h"
 #include "runtime/integrators/integration_base.h"
 #include "runtime/integrators/linear_algebra_memory.h"
 
@@ -44,6 +45,7 @@ using LinearSolver = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, Lin
 // What a callback saw; the solvers return only a code, so the reason is kept here.
 struct CallbackRecord {
   ModelInstance* component = nullptr;
+  CrossingWatch* watch = nullptr;  // the root functions' values, for a model with state crossings
   int model_status = kModelOk;  // the last failing model status, kept until read
   double model_time = 0;
   std::string model_reason;
