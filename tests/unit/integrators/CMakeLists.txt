@@ -1,4 +1,4 @@
-add_library(cdpm_integrator_test_support STATIC test_models.cpp integrator_harness.cpp)
+add_library(cdpm_integrator_test_support STATIC test_models.cpp integrator_harness.cpp event_models.cpp event_harness.cpp)
 target_link_libraries(cdpm_integrator_test_support PUBLIC cdpm_options cdpm_integrators)
 
 function(cdpm_integrator_test name)
@@ -22,3 +22,4 @@ cdpm_integrator_test(integrators_stateless_test stateless_test.cpp)
 cdpm_integrator_test(integrators_user_algorithm_test user_algorithm_test.cpp
                      ${PROJECT_SOURCE_DIR}/runtime/integrators/examples/midpoint_example.cpp)
 cdpm_integrator_test(integrators_restart_test restart_test.cpp)
+cdpm_integrator_test(integrators_events_test events_test.cpp)
