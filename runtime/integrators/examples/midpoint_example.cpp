@@ -8,7 +8,13 @@
 //      into component.y, and return Status::Fail(...) instead of printing.
 //   2. Describe the algorithm in an AlgorithmInfo: order, concept, the
 //      properties it accepts. `cdpm solvers` and the property checks read it.
-//   3. Register it with a static AlgorithmRegistrar in a source file that is
+//   3. Events: for a model with state crossings, keep a CrossingWatch, Arm it
+//      where the run (re)starts, Check it after each step, and on a change
+//      Locate the crossing with a callable that gives the solution anywhere
+//      in the step (here: the step taken again with a shorter h); stop there,
+//      put the located solution in component.y and fill the report's
+//      time_reached, crossing_found and crossed. Restart(t*) follows.
+//   4. Register it with a static AlgorithmRegistrar in a source file that is
 //      linked into the program itself (an object file, not a static library,
 //      whose unreferenced objects the linker drops). It is then found by name,
 //      case-insensitively, like the built-in algorithms.
@@ -20,6 +26,7 @@
 #include <cmath>
 #include <vector>
 
+#include "runtime/integrators/crossing_watch.h"
 #include "runtime/integrators/integration_base.h"
 
 namespace cdpm::examples {
@@ -51,21 +58,50 @@ class Midpoint final : public IntegrationBase {
     t_ = t0;
     slope_.assign(component.size(), 0.0);
     half_step_.assign(component.size(), 0.0);
+    y_start_.assign(component.size(), 0.0);
+    watch_ = CrossingWatch(component);
+    armed_ = false;
     return Status::Ok();
   }
 
   Status Advance(double t_end, bool, AdvanceReport& report) override {
     report.internal_steps = 0;
+    report.crossing_found = false;
+    report.crossed.clear();
     report.time_reached = t_;
     if (!(t_end > t_)) return Status::Ok();
-    const double h = t_end - t_;
     std::vector<double>& y = component_->y;
-    if (int status = component_->Rhs(t_, y.data(), slope_.data())) return Fail(status);
-    for (std::size_t i = 0; i < y.size(); ++i) half_step_[i] = y[i] + 0.5 * h * slope_[i];
-    if (int status = component_->Rhs(t_ + 0.5 * h, half_step_.data(), slope_.data())) return Fail(status);
-    for (std::size_t i = 0; i < y.size(); ++i) y[i] += h * slope_[i];
-    t_ = t_end;
+    if (watch_.watching() && !armed_) {
+      if (int status = watch_.Arm(t_, y.data(), nullptr)) return Fail(status);
+      armed_ = true;
+    }
+    y_start_ = y;
+    if (int status = Step(t_, t_end - t_, y)) return Fail(status);
     report.internal_steps = 1;
+    if (watch_.watching()) {
+      bool changed = false;
+      if (int status = watch_.Check(t_end, y.data(), nullptr, changed)) return Fail(status);
+      if (changed) {
+        // The solution at t inside the step: one midpoint step from its start.
+        const double t_start = t_;
+        LocatedCrossing located;
+        int status = watch_.Locate(
+            [&](double t, std::vector<double>& y_at, std::vector<double>&) {
+              y_at = y_start_;
+              return Step(t_start, t - t_start, y_at);
+            },
+            located);
+        if (status != kModelOk) return Fail(status);
+        y = watch_.located_y();
+        t_ = located.time;
+        armed_ = false;
+        report.time_reached = t_;
+        report.crossing_found = true;
+        report.crossed = located.crossed;
+        return Status::Ok();
+      }
+    }
+    t_ = t_end;
     report.time_reached = t_;
     return Status::Ok();
   }
@@ -73,15 +109,27 @@ class Midpoint final : public IntegrationBase {
   // A one-step method keeps nothing of the old y.
   Status Restart(double t) override {
     t_ = t;
+    armed_ = false;  // the memories changed: watch again from here
     return Status::Ok();
   }
 
  private:
+  // One midpoint step of h from t, in place on `y`; returns a ModelStatus.
+  int Step(double t, double h, std::vector<double>& y) {
+    if (int status = component_->Rhs(t, y.data(), slope_.data())) return status;
+    for (std::size_t i = 0; i < y.size(); ++i) half_step_[i] = y[i] + 0.5 * h * slope_[i];
+    if (int status = component_->Rhs(t + 0.5 * h, half_step_.data(), slope_.data())) return status;
+    for (std::size_t i = 0; i < y.size(); ++i) y[i] += h * slope_[i];
+    return kModelOk;
+  }
+
   Status Fail(int status) const { return Status::Fail({Info().name, t_, ModelStatusText(status), "reduce TimeStep"}); }
 
   ModelInstance* component_ = nullptr;
   double t_ = 0;
-  std::vector<double> slope_, half_step_;
+  std::vector<double> slope_, half_step_, y_start_;
+  CrossingWatch watch_;
+  bool armed_ = false;
 };
 
 static const AlgorithmRegistrar<Midpoint> midpoint_registrar(Midpoint::Describe());
