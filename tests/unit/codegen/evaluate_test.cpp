@@ -36,7 +36,7 @@ struct EveryConstruct {
     ExprId ax = builder.Op(Op::Mul, a, x);
     ExprId yb = builder.Op(Op::Add, y, builder.Op(Op::Mul, b, u));
     for (Op op : {Op::Neg, Op::Sin, Op::Cos, Op::Tan, Op::Asin, Op::Acos, Op::Atan, Op::Sinh, Op::Cosh, Op::Tanh,
-                  Op::Exp, Op::Log, Op::Log10, Op::Log2, Op::Sqrt, Op::Cbrt, Op::Abs, Op::Sign, Op::Floor, Op::Ceil})
+                  Op::Exp, Op::Log, Op::Log10, Op::Log2, Op::Sqrt, Op::Cbrt, Op::Abs, Op::Sign, Op::Floor, Op::Ceil, Op::NoEvent})
       Add(std::string(ir::OpName(op)), builder.Op(op, ax));
     for (Op op : {Op::Add, Op::Sub, Op::Mul, Op::Div, Op::Pow, Op::Atan2, Op::Hypot, Op::Min, Op::Max, Op::Fmod})
       Add(std::string(ir::OpName(op)), builder.Op(op, ax, yb));
