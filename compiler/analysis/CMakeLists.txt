@@ -17,6 +17,7 @@ add_library(cdpm_analysis
   residual_form.cpp
   start_values.cpp
   strongly_connected.cpp
-  structure.cpp)
+  structure.cpp
+  zero_crossings.cpp)
 target_link_libraries(cdpm_analysis PUBLIC cdpm_options cdpm_ir cdpm_symbolic cdpm_diagnostics cdpm_runtime_model)
 cdpm_stage_headers(cdpm_analysis compiler/analysis)

@@ -9,6 +9,7 @@
 #include "compiler/analysis/residual_form.h"
 #include "compiler/analysis/start_guesses.h"
 #include "compiler/analysis/structure.h"
+#include "compiler/analysis/zero_crossings.h"
 #include "cdpm/check.h"
 
 namespace cdpm::analysis {
@@ -223,9 +224,7 @@ void UseOdeFormOfDae(AnalysedModel& analysed, DiagnosticEngine& diagnostics) {
   diagnostics.Emit(analysed.model.span, DiagnosticId::DaeSolvedAsOde, analysed.model.name, solved);
 }
 
-}  // namespace
-
-CheckResult Check(const ir::ResolvedModel& model, DiagnosticEngine& diagnostics) {
+CheckResult CheckLowered(const ir::ResolvedModel& model, DiagnosticEngine& diagnostics) {
   CheckResult result;
   if (IsDaeForm(model)) {
     ir::ResolvedModel working = model;
@@ -243,11 +242,23 @@ CheckResult Check(const ir::ResolvedModel& model, DiagnosticEngine& diagnostics)
   return result;
 }
 
+}  // namespace
+
+CheckResult Check(const ir::ResolvedModel& model, DiagnosticEngine& diagnostics) {
+  if (!MayHaveEvents(model)) return CheckLowered(model, diagnostics);
+  ir::ResolvedModel lowered = model;
+  LowerEvents(lowered);
+  CheckResult result = CheckLowered(lowered, diagnostics);
+  result.crossings = std::move(lowered.crossings);
+  return result;
+}
+
 std::optional<AnalysedModel> Analyse(ir::ResolvedModel model, ir::SolverType solver_type,
                                      DiagnosticEngine& diagnostics) {
   AnalysedModel analysed;
   analysed.model = std::move(model);
   analysed.solver_type = solver_type;
+  LowerEvents(analysed.model);
   Examined examined = Examine(analysed.model, diagnostics);
   analysed.model_class = examined.structure.model_class;
   analysed.structural_index = examined.structural_index;

@@ -21,9 +21,13 @@ struct CheckResult {
   // 0 or 1, the index before reduction, or negative after a structural error was reported.
   int structural_index = 0;
   std::optional<IndexReport> index_report;  // a DAE of index above 1, reduced
+  std::vector<ir::CrossingInfo> crossings;  // from event lowering (zero_crossings.h)
   bool ok() const { return structural_index >= 0; }
 };
 
+// Event lowering (zero_crossings.h) runs first in both: the memories of the
+// relations are constants to everything after it.
+//
 // Loop warnings, DAE regularity and index errors; no SolverType transformation.
 CheckResult Check(const ir::ResolvedModel& model, DiagnosticEngine& diagnostics);
 

@@ -32,4 +32,9 @@ std::string CycleText(const ir::ResolvedModel& model, const std::vector<NodeRef>
 // and the closing ';' is dropped ("lam.residual = x^2 + y^2 - L^2").
 std::string EquationText(const SourceManager& sources, SourceSpan span);
 
+// An expression of `model`'s graph as the user would write it, with the
+// parentheses the language's precedence needs ("h < 0", "x.ddt >= v[2] + 1");
+// past `max_length` characters or a deep nesting the rest is "...".
+std::string ExprText(const ir::ResolvedModel& model, ir::ExprId id, std::size_t max_length = 120);
+
 }  // namespace cdpm::analysis
