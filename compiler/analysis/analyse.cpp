@@ -78,7 +78,9 @@ void ReduceIfNeeded(ir::ResolvedModel& working, Examined& examined, DiagnosticEn
   std::optional<IndexReduction> reduction = ReduceIndex(working, *examined.residual_system, diagnostics);
   if (!reduction) return;
   ReportReduction(working, reduction->report, diagnostics);
+  const std::vector<ir::Variable> states_before = std::move(working.states);
   working = std::move(reduction->model);
+  if (!RetargetReinits(states_before, working, diagnostics)) return;
   examined.residual_system = BuildResidualSystem(working);
   int reduced = CheckDaeStructure(working, *examined.residual_system, diagnostics, true);
   if (reduced < 0) return;

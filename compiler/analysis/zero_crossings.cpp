@@ -267,4 +267,31 @@ void LowerEvents(ir::ResolvedModel& model) {
   EventLowering(model).Run();
 }
 
+bool RetargetReinits(const std::vector<ir::Variable>& states_before, ir::ResolvedModel& reduced,
+                     DiagnosticEngine& diagnostics) {
+  std::unordered_map<std::string, std::uint32_t> state_named;
+  std::string kept;
+  for (std::uint32_t j = 0; j < reduced.states.size(); ++j) {
+    if (!reduced.states[j].in_results) continue;  // a state set's integrated combination
+    state_named.emplace(reduced.states[j].name, j);
+    kept += (kept.empty() ? "'" : ", '") + reduced.states[j].name + "'";
+  }
+  bool ok = true;
+  for (ir::WhenClause& clause : reduced.when_clauses) {
+    for (ir::WhenAction& action : clause.actions) {
+      if (action.kind != ir::WhenAction::Kind::Reinit) continue;
+      const std::string& name = states_before.at(action.target).name;
+      auto found = state_named.find(name);
+      if (found != state_named.end()) {
+        action.target = found->second;
+        continue;
+      }
+      diagnostics.Emit(action.span, DiagnosticId::ReinitOfDemotedState, name, reduced.name, name,
+                       kept.empty() ? "none" : kept);
+      ok = false;
+    }
+  }
+  return ok;
+}
+
 }  // namespace cdpm::analysis

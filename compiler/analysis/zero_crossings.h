@@ -24,6 +24,9 @@
 // holds, else 0), and each reinit or assignment value a hidden output
 // computed with the values before the event.
 
+#include <vector>
+
+#include "compiler/diagnostics/diagnostics.h"
 #include "compiler/ir/resolved_model.h"
 
 namespace cdpm::analysis {
@@ -36,5 +39,11 @@ bool MayHaveEvents(const ir::ResolvedModel& model);
 // WhenClause::condition_output and WhenAction::value_output. Returns at once
 // when !MayHaveEvents(model).
 void LowerEvents(ir::ResolvedModel& model);
+
+// After index reduction renumbered the states (`states_before` are the
+// lowered model's), points each reinit of `reduced` at its state again.
+// False after reporting a reinit of a state the reduction demoted.
+bool RetargetReinits(const std::vector<ir::Variable>& states_before, ir::ResolvedModel& reduced,
+                     DiagnosticEngine& diagnostics);
 
 }  // namespace cdpm::analysis

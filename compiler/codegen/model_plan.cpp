@@ -5,6 +5,7 @@
 #include <set>
 #include "cdpm/check.h"
 
+#include "compiler/analysis/node_names.h"
 #include "compiler/codegen/work_layout.h"
 #include "compiler/symbolic/differentiate.h"
 #include "compiler/symbolic/loop_matrix.h"
@@ -101,6 +102,8 @@ class Planner {
 
   void DescribeInterface();
   void DescribeStateSets();  // index reduction's run-time state choices
+  void DescribeEvents();     // event lowering's crossings and the when clauses
+  std::string Location(SourceSpan span) const;
   void DescribeUnknowns();
   void IndexEquations();
   std::string EquationLocation(ir::VarKind kind, std::uint32_t index) const;
@@ -253,7 +256,70 @@ void Planner::DescribeInterface() {
     if (output_of_defined_[k] == kNotAnUnknown || !model_.defined[k].in_results) continue;
     shell.columns.push_back({Column::Source::Output, static_cast<std::uint32_t>(output_of_defined_[k]), model_.defined[k].name});
   }
+  // Then the discrete variables, held in u (the relations' memories are not results).
+  for (std::size_t i = 0; i < model_.inputs.size(); ++i) {
+    if (model_.inputs[i].kind != ir::VarKind::Discrete || !model_.inputs[i].in_results) continue;
+    shell.columns.push_back({Column::Source::Input, static_cast<std::uint32_t>(i), model_.inputs[i].name});
+    shell.discrete_inputs.push_back(static_cast<std::uint32_t>(i));
+  }
   DescribeStateSets();
+  DescribeEvents();
+}
+
+// "ball.cdpm:9:10", or "" without sources or a span.
+std::string Planner::Location(SourceSpan span) const {
+  if (sources_ == nullptr || !span.valid()) return "";
+  const LineColumn where = sources_->ResolveBegin(span);
+  return sources_->file(span.file).path + ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
+}
+
+// Positions in the instance's arrays: a hidden output's in `out`, a memory's
+// or discrete's in u (an input's index is its u position), a reinit target's in y.
+void Planner::DescribeEvents() {
+  const auto output = [&](std::uint32_t defined) {
+    CDPM_CHECK(output_of_defined_.at(defined) != kNotAnUnknown, "event lowering's hidden values are outputs");
+    return static_cast<std::uint32_t>(output_of_defined_[defined]);
+  };
+  for (const ir::CrossingInfo& info : model_.crossings) {
+    runtime::ZeroCrossing crossing;
+    crossing.function_output = output(info.function_output);
+    crossing.memory_input = info.memory_input;
+    crossing.strict = info.strict;
+    crossing.time_sign = info.time_sign;
+    crossing.text = info.text;
+    crossing.location = Location(info.span);
+    plan_.shell.crossings.push_back(std::move(crossing));
+  }
+  for (std::size_t k = 0; k < model_.when_clauses.size(); ++k) {
+    const ir::WhenClause& info = model_.when_clauses[k];
+    runtime::WhenClause clause;
+    clause.condition_output = output(info.condition_output);
+    clause.location = Location(info.span);
+    clause.text = sources_ != nullptr && info.condition_span.valid()
+                      ? "when " + analysis::EquationText(*sources_, info.condition_span)
+                      : "when clause " + std::to_string(k + 1);
+    for (const ir::WhenAction& action : info.actions) {
+      if (action.kind == ir::WhenAction::Kind::Terminate) {
+        clause.terminates = true;
+        clause.terminate_reason = action.reason;
+        continue;
+      }
+      runtime::WhenAction described;
+      described.value_output = output(action.value_output);
+      if (action.kind == ir::WhenAction::Kind::Reinit) {
+        described.kind = runtime::WhenAction::Kind::Reinit;
+        CDPM_CHECK(unknown_of_state_.at(action.target) != kNotAnUnknown, "a reinit's target is a state, in y");
+        described.target = static_cast<std::uint32_t>(unknown_of_state_[action.target]);
+        described.target_name = model_.states[action.target].name;
+      } else {
+        described.kind = runtime::WhenAction::Kind::Assign;
+        described.target = action.target;
+        described.target_name = model_.inputs.at(action.target).name;
+      }
+      clause.actions.push_back(std::move(described));
+    }
+    plan_.shell.when_clauses.push_back(std::move(clause));
+  }
 }
 
 void Planner::DescribeStateSets() {

@@ -148,6 +148,64 @@ nlohmann::json IndexJson(const ir::ResolvedModel& model, const analysis::CheckRe
           {"state_sets", choices}};
 }
 
+const char* ActionKindName(ir::WhenAction::Kind kind) {
+  switch (kind) {
+    case ir::WhenAction::Kind::Reinit: return "reinit";
+    case ir::WhenAction::Kind::Assign: return "assign";
+    case ir::WhenAction::Kind::Terminate: return "terminate";
+  }
+  return "reinit";
+}
+
+// The relations event lowering watches, and the `when` clauses.
+nlohmann::json EventsJson(const ir::ResolvedModel& model, const analysis::CheckResult& checked,
+                          const SourceManager& sources) {
+  nlohmann::json crossings = nlohmann::json::array();
+  for (const ir::CrossingInfo& crossing : checked.crossings) {
+    crossings.push_back({{"text", crossing.text},
+                         {"location", LocationText(sources, crossing.span)},
+                         {"kind", crossing.time_sign != 0 ? "time" : "state"},
+                         {"strict", crossing.strict}});
+  }
+  nlohmann::json clauses = nlohmann::json::array();
+  for (const ir::WhenClause& clause : model.when_clauses) {
+    nlohmann::json actions = nlohmann::json::array();
+    nlohmann::json terminate;  // null unless the clause terminates the run
+    for (const ir::WhenAction& action : clause.actions) {
+      nlohmann::json entry = {{"kind", ActionKindName(action.kind)}, {"location", LocationText(sources, action.span)}};
+      if (action.kind == ir::WhenAction::Kind::Reinit) entry["target"] = model.states.at(action.target).name;
+      if (action.kind == ir::WhenAction::Kind::Assign) entry["target"] = model.inputs.at(action.target).name;
+      if (action.kind == ir::WhenAction::Kind::Terminate) {
+        entry["reason"] = action.reason;
+        terminate = action.reason;
+      }
+      actions.push_back(std::move(entry));
+    }
+    clauses.push_back({{"condition", clause.condition_span.valid() ? analysis::EquationText(sources, clause.condition_span) : ""},
+                       {"location", LocationText(sources, clause.span)},
+                       {"actions", actions},
+                       {"terminate", terminate}});
+  }
+  return {{"crossings", crossings}, {"when_clauses", clauses}};
+}
+
+// ", 1 when block, 2 crossings, 1 time event"; empty for a model without events.
+std::string EventSummary(const ir::ResolvedModel& model, const analysis::CheckResult& checked) {
+  if (model.when_clauses.empty() && checked.crossings.empty()) return "";
+  std::size_t time_events = 0;
+  for (const ir::CrossingInfo& crossing : checked.crossings) time_events += crossing.time_sign != 0 ? 1 : 0;
+  return ", " + Counted(model.when_clauses.size(), "when block") + ", " +
+         Counted(checked.crossings.size() - time_events, "crossing") + ", " + Counted(time_events, "time event");
+}
+
+std::vector<std::string> NamesOf(const std::vector<ir::Variable>& variables, ir::VarKind kind) {
+  std::vector<std::string> names;
+  for (const ir::Variable& variable : variables) {
+    if (variable.kind == kind) names.push_back(variable.name);
+  }
+  return names;
+}
+
 nlohmann::json ModelJson(const ir::ResolvedModel& model, const analysis::CheckResult& checked,
                          const SourceManager& sources) {
   std::vector<std::string> outputs;
@@ -157,12 +215,14 @@ nlohmann::json ModelJson(const ir::ResolvedModel& model, const analysis::CheckRe
   return {{"name", model.name},
           {"class", std::string(analysis::ModelClassName(checked.model_class))},
           {"parameters", NamesOf(model.parameters)},
-          {"inputs", NamesOf(model.inputs)},
+          {"inputs", NamesOf(model.inputs, ir::VarKind::Input)},
+          {"discretes", NamesOf(model.inputs, ir::VarKind::Discrete)},
           {"states", NamesOf(model.states)},
           {"algebraics", NamesOf(model.algebraics)},
           {"outputs", outputs},
           {"loops", LoopsJson(model, checked.loops)},
           {"index_reduction", IndexJson(model, checked, sources)},
+          {"events", EventsJson(model, checked, sources)},
           {"units", UnitsOf(model)}};
 }
 
@@ -174,7 +234,8 @@ void SummarizeModel(const CheckOptions& options, const ir::ResolvedModel& model,
                                                : "";
   result.summaries.push_back("model " + model.name + ": " + std::string(analysis::ModelClassName(checked.model_class)) +
                              index + ", " + Counted(model.states.size(), "state") + ", " +
-                             Counted(model.algebraics.size(), "algebraic") + ", " + LoopSummary(model, checked.loops));
+                             Counted(model.algebraics.size(), "algebraic") + ", " + LoopSummary(model, checked.loops) +
+                             EventSummary(model, checked));
   if (options.explain_loops) result.summaries.push_back(analysis::ExplainLoops(model, checked.loops));
   if (options.explain_index && checked.index_report) result.summaries.push_back(checked.index_report->explanation);
   result.models.push_back(ModelJson(model, checked, diagnostics.sources()));

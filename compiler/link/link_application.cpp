@@ -42,9 +42,15 @@ runtime::ValueOverride ToOverride(const Settable& settable, double value) {
   return {slot, settable.index, value};
 }
 
-// The state sets' states and choice inputs are the run's to set, not the user's.
-bool SetByStateSelection(const runtime::CompiledModel& model, Settable slot) {
+// The state sets' states and choice inputs, and the relations' memories
+// (event lowering's), are the run's to set, not the user's.
+bool SetByTheRun(const runtime::CompiledModel& model, Settable slot) {
   if (slot.kind == Settable::Kind::Parameter) return false;
+  if (slot.kind == Settable::Kind::Input) {
+    for (const runtime::ZeroCrossing& crossing : model.crossings) {
+      if (crossing.memory_input == slot.index) return true;
+    }
+  }
   for (const runtime::StateSet& set : model.state_sets) {
     const std::vector<std::uint32_t>& owned =
         slot.kind == Settable::Kind::Input ? set.selection_inputs : set.state_unknowns;
@@ -59,7 +65,7 @@ std::vector<std::string> SettableNames(const runtime::CompiledModel& model, cons
                                    std::pair{&model.unknown_names, Settable::Kind::Unknown},
                                    std::pair{&model.input_names, Settable::Kind::Input}}) {
     for (std::size_t index = 0; index < list->size(); ++index) {
-      if (SetByStateSelection(model, {kind, static_cast<std::uint32_t>(index)})) continue;
+      if (SetByTheRun(model, {kind, static_cast<std::uint32_t>(index)})) continue;
       names.push_back(prefix + (*list)[index]);
     }
   }
@@ -299,7 +305,7 @@ std::vector<Settable> FindSettable(const runtime::CompiledModel& model, const st
     for (std::size_t index = 0; index < names->size(); ++index) {
       const std::string& candidate = (*names)[index];
       const Settable found{kind, static_cast<std::uint32_t>(index)};
-      if (SetByStateSelection(model, found)) continue;
+      if (SetByTheRun(model, found)) continue;
       if (candidate == name) return {found};
       if (candidate.compare(0, element_prefix.size(), element_prefix) == 0) slots.push_back(found);
     }
