@@ -88,10 +88,17 @@ TEST(ZeroCrossings, RelationsBetweenParametersAndInputsStayLive) {
   ExprId choice = b(Op::Select, b(Op::And, b(Op::Greater, b.p(p), b.c(0)), b(Op::LessEqual, b.u(u), b.c(1))),
                     b.x(x), b(Op::Abs, b.p(p)));
   b.Ddt(x, b(Op::Select, b(Op::Equal, b.x(x), b.c(1)), choice, b.c(0)));  // == stays live
-  auto lowered = Lower(b);
-  EXPECT_TRUE(lowered->model.crossings.empty());
-  EXPECT_EQ(lowered->model.inputs.size(), 1u);
-  EXPECT_EQ(lowered->model.defined.size(), 0u);
+  SourceManager sources;
+  const ir::ResolvedModel before = b.Build(sources);
+  ir::ResolvedModel model = before;
+  EXPECT_TRUE(MayHaveEvents(model));
+  LowerEvents(model);
+  EXPECT_TRUE(model.crossings.empty());
+  EXPECT_EQ(model.inputs.size(), 1u);
+  EXPECT_EQ(model.defined.size(), 0u);
+  // Nothing switches: the model is the same, node for node.
+  EXPECT_EQ(model.graph.size(), before.graph.size());
+  EXPECT_EQ(model.equations[0].rhs, before.equations[0].rhs);
 }
 
 // The crossing function of each ordering of x against y holds the relation

@@ -71,9 +71,14 @@ TEST(FrontEnd, GeneratedCodeMatchesTheReferenceOnTheResolvedModel) {
   runtime::CompiledModel compiled = CompileOrFail(*analysed);
   ASSERT_NE(compiled.ode_rhs, nullptr);
   ASSERT_EQ(compiled.unknown_count, 7u);
-  ASSERT_EQ(compiled.output_count, 4u);
+  // The four outputs, then event lowering's hidden ones: the relations, min,
+  // max, abs and sign of states switch while the model runs.
+  ASSERT_EQ(compiled.output_names.size(), compiled.output_count);
+  ASSERT_GT(compiled.output_count, 4u);
+  EXPECT_EQ(compiled.output_names[3], "angle");
+  ASSERT_FALSE(compiled.crossings.empty());
 
-  std::vector<double> p(compiled.parameter_storage), y(7), yp(7), u(1), work(compiled.work_size);
+  std::vector<double> p(compiled.parameter_storage), y(7), yp(7), u(compiled.input_count), work(compiled.work_size);
   ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr, work.data()), runtime::kModelOk);
   EXPECT_DOUBLE_EQ(p[1], 2 * M_PI * 0.8);
   EXPECT_EQ(u[0], 0.25);
@@ -83,14 +88,27 @@ TEST(FrontEnd, GeneratedCodeMatchesTheReferenceOnTheResolvedModel) {
   for (int trial = 0; trial < 100; ++trial) {
     for (double& entry : y) entry = value(random);
     double t = std::fabs(value(random)) * 10;
-    std::vector<double> ydot(7), out(4);
-    ASSERT_EQ(compiled.ode_rhs(t, y.data(), p.data(), u.data(), ydot.data(), out.data(), work.data()),
-              runtime::kModelOk);
+    std::vector<double> ydot(7), out(compiled.output_count);
+    // Each memory takes its relation's truth at this point, again until none
+    // changes (a relation can read another's memory, as min(max(x, lo), hi)
+    // does): then the lowered model is the model as written.
+    for (bool changed = true; changed;) {
+      ASSERT_EQ(compiled.ode_rhs(t, y.data(), p.data(), u.data(), ydot.data(), out.data(), work.data()),
+                runtime::kModelOk);
+      changed = false;
+      for (const runtime::ZeroCrossing& crossing : compiled.crossings) {
+        const double g = crossing.time_event() ? crossing.time_sign * (t - out[crossing.function_output])
+                                               : out[crossing.function_output];
+        const double truth = (crossing.strict ? g > 0 : g >= 0) ? 1 : 0;
+        changed = changed || u[crossing.memory_input] != truth;
+        u[crossing.memory_input] = truth;
+      }
+    }
     EvaluationPoint point;
     point.t = t;
     point.states = y;
     point.parameters = {p[0], p[1]};
-    point.inputs = u;
+    point.inputs = {u[0]};
     ReferenceEvaluator reference(model, point);
     for (std::uint32_t i = 0; i < 7; ++i)
       EXPECT_TRUE(WithinOneUlp(ydot[i], reference.Derivative(i))) << compiled.unknown_names[i];
