@@ -9,6 +9,7 @@
 #include "compiler/analysis/residual_form.h"
 #include "compiler/analysis/start_guesses.h"
 #include "compiler/analysis/structure.h"
+#include "compiler/analysis/zero_crossings.h"
 #include "cdpm/check.h"
 
 namespace cdpm::analysis {
@@ -77,7 +78,9 @@ void ReduceIfNeeded(ir::ResolvedModel& working, Examined& examined, DiagnosticEn
   std::optional<IndexReduction> reduction = ReduceIndex(working, *examined.residual_system, diagnostics);
   if (!reduction) return;
   ReportReduction(working, reduction->report, diagnostics);
+  const std::vector<ir::Variable> states_before = std::move(working.states);
   working = std::move(reduction->model);
+  if (!RetargetReinits(states_before, working, diagnostics)) return;
   examined.residual_system = BuildResidualSystem(working);
   int reduced = CheckDaeStructure(working, *examined.residual_system, diagnostics, true);
   if (reduced < 0) return;
@@ -223,9 +226,7 @@ void UseOdeFormOfDae(AnalysedModel& analysed, DiagnosticEngine& diagnostics) {
   diagnostics.Emit(analysed.model.span, DiagnosticId::DaeSolvedAsOde, analysed.model.name, solved);
 }
 
-}  // namespace
-
-CheckResult Check(const ir::ResolvedModel& model, DiagnosticEngine& diagnostics) {
+CheckResult CheckLowered(const ir::ResolvedModel& model, DiagnosticEngine& diagnostics) {
   CheckResult result;
   if (IsDaeForm(model)) {
     ir::ResolvedModel working = model;
@@ -243,11 +244,23 @@ CheckResult Check(const ir::ResolvedModel& model, DiagnosticEngine& diagnostics)
   return result;
 }
 
+}  // namespace
+
+CheckResult Check(const ir::ResolvedModel& model, DiagnosticEngine& diagnostics) {
+  if (!MayHaveEvents(model)) return CheckLowered(model, diagnostics);
+  ir::ResolvedModel lowered = model;
+  LowerEvents(lowered);
+  CheckResult result = CheckLowered(lowered, diagnostics);
+  result.crossings = std::move(lowered.crossings);
+  return result;
+}
+
 std::optional<AnalysedModel> Analyse(ir::ResolvedModel model, ir::SolverType solver_type,
                                      DiagnosticEngine& diagnostics) {
   AnalysedModel analysed;
   analysed.model = std::move(model);
   analysed.solver_type = solver_type;
+  LowerEvents(analysed.model);
   Examined examined = Examine(analysed.model, diagnostics);
   analysed.model_class = examined.structure.model_class;
   analysed.structural_index = examined.structural_index;
