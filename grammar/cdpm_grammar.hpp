@@ -89,6 +89,9 @@ CDPM_KEYWORD(output, "output")
 CDPM_KEYWORD(var, "var")
 CDPM_KEYWORD(state, "state")
 CDPM_KEYWORD(algebraic, "algebraic")
+CDPM_KEYWORD(discrete, "discrete")
+CDPM_KEYWORD(when, "when")
+CDPM_KEYWORD(reinit, "reinit")
 CDPM_KEYWORD(integrator, "integrator")
 CDPM_KEYWORD(component, "component")
 CDPM_KEYWORD(connect, "connect")
@@ -102,17 +105,20 @@ CDPM_KEYWORD(residual, "residual")
 #undef CDPM_KEYWORD
 
 // Words reserved for later versions of the language.
-struct future_reserved_word
-    : pg::sor<TAO_PEGTL_KEYWORD("when"), TAO_PEGTL_KEYWORD("reinit"), TAO_PEGTL_KEYWORD("initial"),
-              TAO_PEGTL_KEYWORD("der")> {};
+struct future_reserved_word : pg::sor<TAO_PEGTL_KEYWORD("initial"), TAO_PEGTL_KEYWORD("der")> {};
+
+// `terminate` is not reserved: it starts a statement only when a '(' follows,
+// which no equation target can, so models that use it as a name still read.
+struct terminate_word : TAO_PEGTL_KEYWORD("terminate") {};
 
 struct top_level_keyword
     : pg::sor<kw_model_word, kw_application_word, kw_function_word, kw_import_word> {};
 struct declaration_keyword
     : pg::sor<kw_const_word, kw_parameter_word, kw_input_word, kw_output_word, kw_var_word, kw_state_word,
-              kw_algebraic_word> {};
+              kw_algebraic_word, kw_discrete_word> {};
 struct reserved_word
-    : pg::sor<top_level_keyword, declaration_keyword, kw_equations_word, kw_for_word, kw_in_word,
+    : pg::sor<top_level_keyword, declaration_keyword, kw_equations_word, kw_for_word, kw_in_word, kw_when_word,
+              kw_reinit_word,
               kw_integrator_word, kw_component_word, kw_connect_word, kw_time_word, kw_pi_word, kw_sum_word,
               kw_prod_word, future_reserved_word> {};
 
@@ -255,7 +261,7 @@ struct expression : nest<conditional> {};
 // Declarations (section 4.1).
 
 struct declaration_kind
-    : pg::sor<kw_const, kw_parameter, kw_input, kw_output, kw_var, kw_state, kw_algebraic> {};
+    : pg::sor<kw_const, kw_parameter, kw_input, kw_output, kw_var, kw_state, kw_algebraic, kw_discrete> {};
 
 struct declaration_name : name_in<declaration_name> {};
 struct size_close : close_bracket {};
@@ -310,13 +316,42 @@ struct for_loop
     : pg::if_must<kw_for, for_iterator, for_in, expression, for_dots, expression, for_open,
                   pg::star<recover<for_body_equation, sync_statement>>, for_close> {};
 
+// Events (docs/language.md "Events"): `when C { ... }` and the statements of
+// its body. They are items like equations, so `for` may surround them and
+// they may surround `for`; sema says which statement may stand where.
+struct when_open : open_brace {};
+struct when_close : close_brace {};
+struct when_condition : expression {};
+struct when_body_item : nest<equation> {};
+struct when_block
+    : pg::if_must<kw_when, when_condition, when_open, pg::star<recover<when_body_item, sync_statement>>, when_close> {};
+
+struct reinit_open : open_paren {};
+struct reinit_target : target_name {};
+struct reinit_comma : comma {};
+struct reinit_close : close_paren {};
+struct reinit_semicolon : semicolon {};
+struct reinit_statement
+    : pg::if_must<kw_reinit, reinit_open, reinit_target, pg::opt<target_index>, reinit_comma, expression, reinit_close,
+                  reinit_semicolon> {};
+
+struct terminate_keyword : token<terminate_word> {};
+struct terminate_open : open_paren {};
+struct terminate_reason : string_in<terminate_reason> {};
+struct terminate_close : close_paren {};
+struct terminate_semicolon : semicolon {};
+struct terminate_statement
+    : pg::if_must<terminate_keyword, terminate_open, terminate_reason, terminate_close, terminate_semicolon> {};
+
 struct declaration_in_equations {};
 struct not_an_equation {};
 struct block_end : pg::sor<close_brace_word, pg::eof> {};
 struct equation
-    : pg::sor<for_loop, pg::seq<pg::at<declaration_keyword>, pg::raise<declaration_in_equations>>,
+    : pg::sor<for_loop, when_block, reinit_statement,
+              pg::seq<pg::at<declaration_keyword>, pg::raise<declaration_in_equations>>,
               pg::seq<pg::not_at<top_level_keyword>,
-                      pg::sor<pg::seq<pg::at<identifier_word>, assignment>,
+                      pg::sor<pg::seq<pg::at<terminate_word, sep, pg::one<'('>>, terminate_statement>,
+                              pg::seq<pg::at<identifier_word>, assignment>,
                               pg::seq<pg::not_at<block_end>, pg::raise<not_an_equation>>>>> {};
 
 struct equations_open : open_brace {};
@@ -328,8 +363,9 @@ struct equations_block
 // Models (section 4).
 
 struct not_a_model_member {};
+struct when_outside_equations {};
 struct model_member
-    : pg::sor<declaration, equations_block,
+    : pg::sor<declaration, equations_block, pg::seq<pg::at<kw_when_word>, pg::raise<when_outside_equations>>,
               pg::seq<pg::not_at<pg::sor<block_end, top_level_keyword>>, pg::raise<not_a_model_member>>> {};
 
 struct model_name : name_in<model_name> {};

@@ -13,6 +13,7 @@ AffinityTest::Degree AffinityTest::Combine(const ir::Node& node) const {
     case ir::Op::Sub:
       return std::max(degree(0), degree(1));
     case ir::Op::Neg:
+    case ir::Op::NoEvent:
       return degree(0);
     case ir::Op::Mul:
       if (degree(0) == Degree::Free) return degree(1);

@@ -96,7 +96,7 @@ struct Function {
   SourceSpan span;
 };
 
-enum class DeclKind : std::uint8_t { Const, Parameter, Input, Output, Var, State, Algebraic };
+enum class DeclKind : std::uint8_t { Const, Parameter, Input, Output, Var, State, Algebraic, Discrete };
 
 struct Attribute {
   Identifier name;
@@ -127,17 +127,29 @@ struct EquationTarget {
   SourceSpan span;
 };
 
-enum class EquationKind : std::uint8_t { Assign, For };
+// An item of the equations block. `when` blocks and their statements share
+// this node so that `for` nests around and inside them alike; sema decides
+// which statement belongs where.
+enum class EquationKind : std::uint8_t {
+  Assign,     // target = rhs;
+  For,        // for iterator in lower..upper { body }
+  When,       // when condition { body }
+  Reinit,     // reinit(target, rhs);
+  Terminate,  // terminate("reason");
+};
 
 struct Equation {
   EquationKind kind = EquationKind::Assign;
   SourceSpan span;
-  EquationTarget target;          // Assign
-  ExprId rhs = kNoExpr;           // Assign
+  EquationTarget target;          // Assign, Reinit
+  ExprId rhs = kNoExpr;           // Assign, Reinit
   Identifier iterator;            // For
   ExprId lower = kNoExpr;         // For: lower..upper, half-open
   ExprId upper = kNoExpr;
-  std::vector<EquationId> body;   // For
+  ExprId condition = kNoExpr;     // When
+  std::vector<EquationId> body;   // For, When
+  std::string reason;             // Terminate: the unescaped string
+  SourceSpan reason_span;         // Terminate: the string literal
 };
 
 struct Model {

@@ -285,6 +285,7 @@ llvm::Value* ModuleEmitter::EmitOp(const ir::Node& node, llvm::Value* a, llvm::V
     case Op::Or: return b_.CreateOr(AsBool(a), AsBool(b));
     case Op::Not: return b_.CreateNot(AsBool(a));
     case Op::Select: return b_.CreateSelect(AsBool(a), AsDouble(b), AsDouble(c));
+    case Op::NoEvent: return a;  // its operand, number or truth: users convert as they need
     case Op::Sin: return libm1("sin");
     case Op::Cos: return libm1("cos");
     case Op::Tan: return libm1("tan");

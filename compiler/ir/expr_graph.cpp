@@ -25,6 +25,7 @@ double Apply(Op op, double a, double b, double c) {
     case Op::Or: return a != 0 || b != 0;
     case Op::Not: return a == 0;
     case Op::Select: return a != 0 ? b : c;
+    case Op::NoEvent: return a;
     case Op::Sin: return std::sin(a);
     case Op::Cos: return std::cos(a);
     case Op::Tan: return std::tan(a);

@@ -26,6 +26,7 @@ bool IsInvalidSourceByte(char c) {
 bool ClosesBlock(DiagnosticId id) {
   switch (id) {
     case DiagnosticId::ExpectedCloseBraceForLoop:
+    case DiagnosticId::ExpectedCloseBraceWhen:
     case DiagnosticId::ExpectedCloseBraceEquations:
     case DiagnosticId::ExpectedCloseBraceModel:
     case DiagnosticId::ExpectedCloseBraceIntegrator:
@@ -108,8 +109,8 @@ ModuleBuilder::Checkpoint ModuleBuilder::Save() const {
           unary_marks_.size(),
           prefix_operators_.size(),
           reductions_.size(),
-          loops_.size(),
-          loop_begins_.size(),
+          open_blocks_.size(),
+          block_begins_.size(),
           open_braces_.size(),
           setting_target_,
           module_.models.size(),
@@ -126,8 +127,8 @@ void ModuleBuilder::Restore(const Checkpoint& checkpoint) {
   unary_marks_.resize(checkpoint.unary_marks);
   prefix_operators_.resize(checkpoint.prefix_operators);
   reductions_.resize(checkpoint.reductions);
-  loops_.resize(checkpoint.loops);
-  loop_begins_.resize(checkpoint.loop_begins);
+  open_blocks_.resize(checkpoint.open_blocks);
+  block_begins_.resize(checkpoint.block_begins);
   open_braces_.resize(checkpoint.open_braces);
   setting_target_ = checkpoint.setting_target;
   // Parts only grow while a statement is parsed, so shrinking to the saved
@@ -158,9 +159,6 @@ void ModuleBuilder::ReportSyntaxFailure(const SyntaxFailure& failure, const char
   // Words from other modelling languages, used as there: say what cdpm writes instead.
   if (id == DiagnosticId::ReservedWordAsName && argument == "der" && IsCall(where + 3, end)) {
     id = DiagnosticId::DerIsReserved;
-  }
-  if (id == DiagnosticId::ReservedWordAsName && argument == "when" && where == item_begin) {
-    id = DiagnosticId::WhenIsReserved;
   }
   const char* if_then_else = IfThenElseWord(item_begin, where, end);
   if (if_then_else != nullptr) {
@@ -454,7 +452,7 @@ void ModuleBuilder::AddEquationBlock(const char* keyword) {
 }
 
 std::vector<ast::EquationId>& ModuleBuilder::CurrentEquationList() {
-  return loops_.empty() ? module_.models.back().equations : module_.equations[loops_.back()].body;
+  return open_blocks_.empty() ? module_.models.back().equations : module_.equations[open_blocks_.back()].body;
 }
 
 void ModuleBuilder::SetTargetName(const char* begin) {
@@ -492,17 +490,54 @@ void ModuleBuilder::OpenLoopBody() {
   loop.iterator = loop_variable_;
   loop.upper = PopOperand();
   loop.lower = PopOperand();
-  loop.span = Span(loop_begins_.back(), SpanOf(loop.upper).end);
+  loop.span = Span(block_begins_.back(), SpanOf(loop.upper).end);
   auto id = static_cast<ast::EquationId>(module_.equations.size());
   module_.equations.push_back(std::move(loop));
   CurrentEquationList().push_back(id);
-  loops_.push_back(id);
+  open_blocks_.push_back(id);
 }
 
-void ModuleBuilder::CloseLoop(const char* close) {
-  module_.equations[loops_.back()].span.end = Offset(close) + 1;
-  loops_.pop_back();
-  loop_begins_.pop_back();
+void ModuleBuilder::CloseBlock(const char* close) {
+  module_.equations[open_blocks_.back()].span.end = Offset(close) + 1;
+  open_blocks_.pop_back();
+  block_begins_.pop_back();
+}
+
+void ModuleBuilder::OpenWhenBody() {
+  ast::Equation when;
+  when.kind = ast::EquationKind::When;
+  when.condition = PopOperand();
+  when.span = Span(block_begins_.back(), SpanOf(when.condition).end);
+  auto id = static_cast<ast::EquationId>(module_.equations.size());
+  module_.equations.push_back(std::move(when));
+  CurrentEquationList().push_back(id);
+  open_blocks_.push_back(id);
+}
+
+void ModuleBuilder::AddReinit(const char* semicolon) {
+  ast::Equation reinit;
+  reinit.kind = ast::EquationKind::Reinit;
+  reinit.target = target_;
+  reinit.rhs = PopOperand();
+  reinit.span = Span(statement_begin_, Offset(semicolon) + 1);
+  auto id = static_cast<ast::EquationId>(module_.equations.size());
+  module_.equations.push_back(std::move(reinit));
+  CurrentEquationList().push_back(id);
+}
+
+void ModuleBuilder::SetTerminateReason(const char* string_begin) {
+  terminate_reason_ = StringAt(string_begin, &terminate_reason_span_);
+}
+
+void ModuleBuilder::AddTerminate(const char* semicolon) {
+  ast::Equation terminate;
+  terminate.kind = ast::EquationKind::Terminate;
+  terminate.reason = std::move(terminate_reason_);
+  terminate.reason_span = terminate_reason_span_;
+  terminate.span = Span(statement_begin_, Offset(semicolon) + 1);
+  auto id = static_cast<ast::EquationId>(module_.equations.size());
+  module_.equations.push_back(std::move(terminate));
+  CurrentEquationList().push_back(id);
 }
 
 // --- applications ---

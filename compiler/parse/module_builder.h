@@ -111,9 +111,16 @@ class ModuleBuilder {
   void SetTargetSuffix(ast::TargetSuffix suffix, const char* word_end);
   void AddAssignment(const char* semicolon);
   void SetLoopVariable(const char* begin);
-  void BeginLoop(const char* keyword) { loop_begins_.push_back(Offset(keyword)); }
+  void BeginLoop(const char* keyword) { block_begins_.push_back(Offset(keyword)); }
   void OpenLoopBody();
-  void CloseLoop(const char* close);
+  // Closes the innermost `for` or `when` block.
+  void CloseBlock(const char* close);
+  void BeginWhen(const char* keyword) { block_begins_.push_back(Offset(keyword)); }
+  void OpenWhenBody();
+  void BeginStatement(const char* keyword) { statement_begin_ = Offset(keyword); }
+  void AddReinit(const char* semicolon);
+  void SetTerminateReason(const char* string_begin);
+  void AddTerminate(const char* semicolon);
 
   void BeginApplication(const char* keyword) { pending_begin_ = keyword; }
   void SetApplicationName(const char* begin);
@@ -146,7 +153,7 @@ class ModuleBuilder {
   // statement leaves no half-built parts behind: a declaration, a component,
   // an integrator block or a connection.
   struct Checkpoint {
-    std::size_t operands, call_marks, unary_marks, prefix_operators, reductions, loops, loop_begins, open_braces;
+    std::size_t operands, call_marks, unary_marks, prefix_operators, reductions, open_blocks, block_begins, open_braces;
     SettingTarget setting_target;
     std::size_t models, applications, declarations, integrators, components, connects;
   };
@@ -209,8 +216,8 @@ class ModuleBuilder {
   std::vector<std::size_t> unary_marks_;
   std::vector<PrefixOperator> prefix_operators_;
   std::vector<PendingReduction> reductions_;
-  std::vector<ast::EquationId> loops_;
-  std::vector<std::uint32_t> loop_begins_;
+  std::vector<ast::EquationId> open_blocks_;  // the `for` and `when` blocks being read, innermost last
+  std::vector<std::uint32_t> block_begins_;
   std::vector<std::uint32_t> open_braces_;
 
   const char* pending_begin_ = nullptr;
@@ -218,6 +225,9 @@ class ModuleBuilder {
   SourceSpan declaration_kind_span_;
   ast::EquationTarget target_;
   ast::Identifier loop_variable_;
+  std::uint32_t statement_begin_ = 0;  // the `reinit` or `terminate` word
+  std::string terminate_reason_;
+  SourceSpan terminate_reason_span_;
   SettingTarget setting_target_ = SettingTarget::Application;
   ast::Setting setting_;
   ast::Endpoint endpoint_;

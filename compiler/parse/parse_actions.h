@@ -117,6 +117,7 @@ template <> struct Action<g::kw_output> : DeclarationKindAction<ast::DeclKind::O
 template <> struct Action<g::kw_var> : DeclarationKindAction<ast::DeclKind::Var> {};
 template <> struct Action<g::kw_state> : DeclarationKindAction<ast::DeclKind::State> {};
 template <> struct Action<g::kw_algebraic> : DeclarationKindAction<ast::DeclKind::Algebraic> {};
+template <> struct Action<g::kw_discrete> : DeclarationKindAction<ast::DeclKind::Discrete> {};
 
 CDPM_ACTION_AT_BEGIN(declaration_name, AddDeclaration)
 CDPM_ACTION(size_close, SetDeclarationSize)
@@ -160,10 +161,30 @@ template <>
 struct Action<g::for_close> {
   template <typename ActionInput>
   static void apply(const ActionInput& in, ModuleBuilder& b) {
-    b.CloseLoop(in.begin());
+    b.CloseBlock(in.begin());
     b.CloseBrace();
   }
 };
+
+// --- events ---
+CDPM_ACTION_AT_BEGIN(kw_when, BeginWhen)
+template <>
+struct Action<g::when_open> {
+  template <typename ActionInput>
+  static void apply(const ActionInput& in, ModuleBuilder& b) {
+    b.OpenWhenBody();
+    b.OpenBrace(in.begin());
+  }
+};
+template <>
+struct Action<g::when_close> : Action<g::for_close> {};
+CDPM_ACTION_AT_BEGIN(kw_reinit, BeginStatement)
+template <>
+struct Action<g::reinit_target> : Action<g::target_name> {};
+CDPM_ACTION_AT_BEGIN(reinit_semicolon, AddReinit)
+CDPM_ACTION_AT_BEGIN(terminate_keyword, BeginStatement)
+CDPM_ACTION_AT_BEGIN(terminate_reason, SetTerminateReason)
+CDPM_ACTION_AT_BEGIN(terminate_semicolon, AddTerminate)
 
 // --- applications ---
 CDPM_ACTION_AT_BEGIN(kw_application, BeginApplication)

@@ -13,9 +13,9 @@ bool IsDigit(char c) { return c >= '0' && c <= '9'; }
 bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
 
 constexpr std::array<std::string_view, 4> kTopLevelKeywords = {"model", "application", "function", "import"};
-constexpr std::array<std::string_view, 16> kStatementKeywords = {
-    "const", "parameter",  "input",     "output",  "var",   "state",       "algebraic", "equations",
-    "for",   "integrator", "component", "connect", "model", "application", "function",  "import"};
+constexpr std::array<std::string_view, 19> kStatementKeywords = {
+    "const", "parameter", "input",      "output",    "var",     "state", "algebraic",   "discrete", "equations", "for",
+    "when",  "reinit",    "integrator", "component", "connect", "model", "application", "function", "import"};
 
 template <std::size_t N>
 bool IsOneOf(std::string_view word, const std::array<std::string_view, N>& words) {

@@ -369,7 +369,7 @@ class ApplicationResolver {
     if (!symbol) return;
     ast::DeclKind kind = symbol->kind;
     if (kind != ast::DeclKind::Parameter && kind != ast::DeclKind::State && kind != ast::DeclKind::Algebraic &&
-        kind != ast::DeclKind::Input) {
+        kind != ast::DeclKind::Input && kind != ast::DeclKind::Discrete) {
       diagnostics_.Emit(setting.name.span, DiagnosticId::OverrideNotAllowed, DeclKindName(kind), symbol->name(),
                         model.model.name)
           .Note(symbol->declaration->name.span, DiagnosticId::NoteDeclaredHere, symbol->name());
@@ -424,12 +424,17 @@ class ApplicationResolver {
     if (!from || !to) return;
     ast::DeclKind from_kind = from->symbol->kind;
     bool ok = true;
-    if (from_kind != ast::DeclKind::Output && from_kind != ast::DeclKind::State && from_kind != ast::DeclKind::Algebraic) {
+    if (from_kind != ast::DeclKind::Output && from_kind != ast::DeclKind::State && from_kind != ast::DeclKind::Algebraic &&
+        from_kind != ast::DeclKind::Discrete) {
       diagnostics_.Emit(connect.from.span, DiagnosticId::ConnectSourceDirection, from->text, DeclKindWithArticle(from_kind))
           .Note(from->symbol->declaration->name.span, DiagnosticId::NoteDeclaredHere, from->symbol->name());
       ok = false;
     }
-    if (to->symbol->kind != ast::DeclKind::Input) {
+    if (to->symbol->kind == ast::DeclKind::Discrete) {
+      diagnostics_.Emit(connect.to.span, DiagnosticId::ConnectToDiscrete, to->text)
+          .Note(to->symbol->declaration->name.span, DiagnosticId::NoteDeclaredHere, to->symbol->name());
+      ok = false;
+    } else if (to->symbol->kind != ast::DeclKind::Input) {
       diagnostics_.Emit(connect.to.span, DiagnosticId::ConnectDestinationDirection, to->text,
                         DeclKindWithArticle(to->symbol->kind))
           .Note(to->symbol->declaration->name.span, DiagnosticId::NoteDeclaredHere, to->symbol->name());

@@ -24,8 +24,10 @@ std::optional<Builtin> FindBuiltin(std::string_view name) {
   return std::nullopt;
 }
 
+bool IsBuiltinName(std::string_view name) { return name == kPreName || FindBuiltin(name).has_value(); }
+
 std::vector<std::string> BuiltinNames() {
-  std::vector<std::string> names;
+  std::vector<std::string> names{std::string(kPreName)};
   for (const Builtin& builtin : kBuiltins) {
     if (!builtin.name.empty()) names.emplace_back(builtin.name);
   }

@@ -20,6 +20,9 @@ struct Builtin {
 };
 
 std::optional<Builtin> FindBuiltin(std::string_view name);
+// `pre(y)` is built in too, with no operation of its own: sema lowers it to y.
+inline constexpr std::string_view kPreName = "pre";
+bool IsBuiltinName(std::string_view name);  // a builtin function or pre
 std::vector<std::string> BuiltinNames();
 
 }  // namespace cdpm::sema

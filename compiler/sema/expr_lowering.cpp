@@ -263,7 +263,8 @@ Value ExprLowering::LowerSymbolElement(const ElementRef& ref, SourceSpan span, C
   }
   switch (symbol.kind) {
     case ast::DeclKind::Parameter: return Number(graph_.Leaf(Op::Parameter, index));
-    case ast::DeclKind::Input: return Number(graph_.Leaf(Op::Input, index));
+    case ast::DeclKind::Input:
+    case ast::DeclKind::Discrete: return Number(graph_.Leaf(Op::Input, index));
     case ast::DeclKind::State: return Number(graph_.Leaf(Op::State, index));
     case ast::DeclKind::Algebraic: return Number(graph_.Leaf(Op::Algebraic, index));
     case ast::DeclKind::Output:
@@ -413,6 +414,8 @@ Value ExprLowering::LowerConditional(const ast::Module& module, const ast::Expr&
 }
 
 Value ExprLowering::LowerCall(const ast::Module& module, const ast::Expr& expr, Context context) {
+  if (expr.name == kPreName) return LowerPre(module, expr, context);
+  if (expr.name == OpName(Op::NoEvent)) return LowerNoEvent(module, expr, context);
   const FunctionEntry* function = globals_.functions().Find(expr.name);
   std::optional<Builtin> builtin = function ? std::nullopt : FindBuiltin(expr.name);
   if (!function && !builtin) {
@@ -432,6 +435,56 @@ Value ExprLowering::LowerCall(const ast::Module& module, const ast::Expr& expr, 
   if (!ok) return Error();
   return function ? LowerFunctionCall(*function, expr, std::move(arguments))
                   : LowerBuiltinCall(*builtin, expr, arguments);
+}
+
+// pre(y) is y: every reader of a value at an event reads the value before it
+// (docs/language.md "Events"), so only the argument is checked here.
+Value ExprLowering::LowerPre(const ast::Module& module, const ast::Expr& expr, Context context) {
+  if (expr.operands.size() != 1) {
+    diagnostics_.Emit(expr.span, DiagnosticId::WrongArgumentCount, kPreName, "1", expr.operands.size());
+    return Error();
+  }
+  const ast::Expr& argument = module.expr(expr.operands[0]);
+  const bool indexed = argument.kind == ast::ExprKind::Index && module.Has(argument.operands[0]) &&
+                       module.expr(argument.operands[0]).kind == ast::ExprKind::Name;
+  if (argument.kind != ast::ExprKind::Name && !indexed) {
+    diagnostics_.Emit(argument.span, DiagnosticId::PreNeedsVariable);
+    return Error();
+  }
+  const std::string& name = indexed ? module.expr(argument.operands[0]).name : argument.name;
+  if (CurrentFrame()) {
+    diagnostics_.Emit(expr.span, DiagnosticId::PreInFunction);
+    return Error();
+  }
+  std::string_view what;
+  const Symbol* symbol = nullptr;
+  if (FindLoopVariable(name)) {
+    what = "a loop variable";
+  } else if (name == "time") {
+    what = "the independent variable";
+  } else if (name == "pi") {
+    what = "a constant";
+  } else if ((symbol = model_ ? model_->Find(name) : nullptr) &&
+             (symbol->kind == ast::DeclKind::Parameter || symbol->kind == ast::DeclKind::Const)) {
+    what = DeclKindWithArticle(symbol->kind);
+  }
+  if (!what.empty()) {
+    auto builder = diagnostics_.Emit(expr.span, DiagnosticId::PreOfUnchanging, name, what);
+    if (symbol) builder.Note(symbol->declaration->name.span, DiagnosticId::NoteDeclaredHere, name);
+    return Error();
+  }
+  return Lower(module, expr.operands[0], context);  // unknown names and contexts report as usual
+}
+
+// noEvent(e) keeps e's type, so that it wraps a relation as well as a number.
+Value ExprLowering::LowerNoEvent(const ast::Module& module, const ast::Expr& expr, Context context) {
+  if (expr.operands.size() != 1) {
+    diagnostics_.Emit(expr.span, DiagnosticId::WrongArgumentCount, OpName(Op::NoEvent), "1", expr.operands.size());
+    return Error();
+  }
+  Value operand = Lower(module, expr.operands[0], context);
+  if (!operand.ok()) return Error();
+  return {graph_.Make(Op::NoEvent, operand.id), operand.type};
 }
 
 Value ExprLowering::LowerBuiltinCall(const Builtin& builtin, const ast::Expr& expr, const std::vector<Value>& arguments) {

@@ -95,6 +95,8 @@ class ExprLowering {
   Value CombineBinary(const ast::Module& module, const ast::Expr& expr, const Value& left, const Value& right);
   Value LowerConditional(const ast::Module& module, const ast::Expr& expr, Context context);
   Value LowerCall(const ast::Module& module, const ast::Expr& expr, Context context);
+  Value LowerPre(const ast::Module& module, const ast::Expr& expr, Context context);
+  Value LowerNoEvent(const ast::Module& module, const ast::Expr& expr, Context context);
   Value LowerBuiltinCall(const Builtin& builtin, const ast::Expr& expr, const std::vector<Value>& arguments);
   Value LowerFunctionCall(const FunctionEntry& function, const ast::Expr& expr, std::vector<Value> arguments);
   Value LowerReduction(const ast::Module& module, const ast::Expr& expr, Context context);

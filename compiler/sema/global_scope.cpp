@@ -23,7 +23,7 @@ void AddNamed(NamedTable<Entry>& table, const ast::Identifier& name, Entry entry
 void GlobalScope::AddModule(const SourceModule& source, DiagnosticEngine& diagnostics) {
   const ast::Module& module = *source.module;
   for (const ast::Function& function : module.functions) {
-    if (FindBuiltin(function.name.text)) {
+    if (IsBuiltinName(function.name.text)) {
       diagnostics.Emit(function.name.span, DiagnosticId::FunctionRedefinesBuiltin, function.name.text);
       continue;
     }

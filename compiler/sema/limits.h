@@ -3,6 +3,7 @@
 // Resource limits of the front end. Input beyond them is reported as an
 // error rather than exhausting memory or time.
 
+#include <cstddef>
 #include <cstdint>
 
 namespace cdpm::sema {
@@ -19,6 +20,14 @@ inline constexpr std::int64_t kMaxLoweredNodesPerModel = 40'000'000;
 // Expression nodes one function body may expand to when checked, counting
 // the bodies it inlines; keeps exponential call trees from running long.
 inline constexpr std::int64_t kMaxLoweredNodesPerFunction = 100'000;
+// `when` blocks one model may have after unrolling `for` loops; bounds the
+// pairwise check of blocks that change one variable.
+inline constexpr std::int64_t kMaxWhenClausesPerModel = 10'000;
+// Bytes of the reason of one `terminate`: it is printed and written to the results.
+inline constexpr std::size_t kMaxTerminateReasonBytes = 4096;
+// Operations of a `when` threshold the exclusivity check evaluates; deeper
+// ones count as not constant, so the blocks are taken as able to fire together.
+inline constexpr int kMaxThresholdDepth = 64;
 // Nesting depth of one expression (calls, operators, inlined bodies, loops).
 inline constexpr int kMaxNestingDepth = 4'000;
 

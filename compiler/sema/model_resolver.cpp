@@ -5,10 +5,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 
 #include "compiler/sema/limits.h"
 #include "compiler/sema/parameter_order.h"
 #include "compiler/sema/suggest.h"
+#include "compiler/sema/when_checks.h"
 
 namespace cdpm::sema {
 namespace {
@@ -68,6 +70,8 @@ class ModelResolver {
     for (Symbol& symbol : result_.scope.symbols) AddShorthandEquations(symbol);
     for (ast::EquationId id : ast_model_.equations) ResolveEquation(id);
     if (!equations_incomplete_) ReportMissingEquations();
+    if (!equations_incomplete_) ReportUnassignedDiscretes();
+    CheckSimultaneousActions(model(), diagnostics_);
     return std::move(result_);
   }
 
@@ -200,11 +204,11 @@ class ModelResolver {
   // Once arrays are sized the element counts are known: each vector of
   // variables is allocated once, and so are the equations, one per unknown.
   void ReserveElements() {
-    std::array<std::size_t, 7> elements{};  // by DeclKind
+    std::array<std::size_t, 8> elements{};  // by DeclKind
     for (const Symbol& symbol : scope().symbols) elements[static_cast<std::size_t>(symbol.kind)] += symbol.size;
     auto of = [&](DeclKind kind) { return elements[static_cast<std::size_t>(kind)]; };
     model().parameters.reserve(of(DeclKind::Parameter));
-    model().inputs.reserve(of(DeclKind::Input));
+    model().inputs.reserve(of(DeclKind::Input) + of(DeclKind::Discrete));
     model().states.reserve(of(DeclKind::State));
     model().algebraics.reserve(of(DeclKind::Algebraic));
     model().defined.reserve(of(DeclKind::Output) + of(DeclKind::Var));
@@ -232,7 +236,8 @@ class ModelResolver {
   std::vector<ir::Variable>& VariablesOf(DeclKind kind) {
     switch (kind) {
       case DeclKind::Parameter: return model().parameters;
-      case DeclKind::Input: return model().inputs;
+      case DeclKind::Input:
+      case DeclKind::Discrete: return model().inputs;
       case DeclKind::State: return model().states;
       case DeclKind::Algebraic: return model().algebraics;
       default: return model().defined;
@@ -248,7 +253,8 @@ class ModelResolver {
     if (symbol.kind == DeclKind::Const || symbol.size_failed) return;
     const ast::Declaration& declaration = *symbol.declaration;
     bool value_is_start = symbol.kind == DeclKind::Parameter || symbol.kind == DeclKind::Input ||
-                          symbol.kind == DeclKind::State || symbol.kind == DeclKind::Algebraic;
+                          symbol.kind == DeclKind::State || symbol.kind == DeclKind::Algebraic ||
+                          symbol.kind == DeclKind::Discrete;
     ir::ExprId start = ir::kNoExpr, ddt = ir::kNoExpr, min = ir::kNoExpr, max = ir::kNoExpr, nominal = ir::kNoExpr;
     std::string unit;
     if (value_is_start && declaration.value != ast::kNoExpr) start = LowerStartExpr(declaration.value);
@@ -282,6 +288,7 @@ class ModelResolver {
   }
 
   void SizeSlots() {
+    discrete_assigned_.resize(model().inputs.size());
     slots_.states.resize(model().states.size());
     slots_.algebraics.resize(model().algebraics.size());
     slots_.defined.resize(model().defined.size());
@@ -318,8 +325,167 @@ class ModelResolver {
     const ast::Equation& equation = module_.equation(id);
     if (equation.kind == ast::EquationKind::For) return ResolveFor(equation);
     std::size_t errors_before = diagnostics_.error_count();
-    bool resolved = ResolveAssignment(equation);
+    bool resolved = false;
+    switch (equation.kind) {
+      case ast::EquationKind::Assign: resolved = when_ ? ResolveWhenAssignment(equation) : ResolveAssignment(equation); break;
+      case ast::EquationKind::When: resolved = ResolveWhen(equation); break;
+      case ast::EquationKind::Reinit: resolved = ResolveReinit(equation); break;
+      case ast::EquationKind::Terminate: resolved = ResolveTerminate(equation); break;
+      case ast::EquationKind::For: break;
+    }
     return resolved && diagnostics_.error_count() == errors_before && !limit_reported_;
+  }
+
+  // --- events ---
+
+  // The when block being resolved, with what its statements changed so far.
+  struct WhenInProgress {
+    ir::WhenClause clause;
+    SourceSpan keyword;
+    std::vector<const Symbol*> assigned_discretes;  // for the check of reads without pre
+    std::unordered_map<std::uint32_t, SourceSpan> reinits, assignments;  // by target: the first statement
+  };
+
+  bool ResolveWhen(const ast::Equation& when) {
+    SourceSpan keyword{when.span.file, when.span.begin, when.span.begin + 4};
+    if (when_) {
+      diagnostics_.Emit(keyword, DiagnosticId::NestedWhen).Note(when_->keyword, DiagnosticId::NoteOuterWhen);
+      return false;
+    }
+    if (static_cast<std::int64_t>(model().when_clauses.size()) >= kMaxWhenClausesPerModel) {
+      diagnostics_.Emit(keyword, DiagnosticId::TooManyWhenClauses, ast_model_.name.text, kMaxWhenClausesPerModel);
+      limit_reported_ = true;
+      equations_incomplete_ = true;
+      return false;
+    }
+    WhenInProgress progress;
+    progress.keyword = keyword;
+    progress.clause.span = when.span;
+    progress.clause.condition_span = module_.Has(when.condition) ? module_.expr(when.condition).span : when.span;
+    Value condition = lowering_->Lower(module_, when.condition, Context::Equation);
+    if (condition.type == ValueType::Number) {
+      diagnostics_.Emit(progress.clause.condition_span, DiagnosticId::WhenConditionNotTruth);
+    }
+    progress.clause.condition = condition.id;
+    progress.assigned_discretes = AssignedDiscretes(module_, when, scope());
+    when_ = &progress;
+    bool ok = true;
+    for (ast::EquationId id : when.body) ok = ResolveEquation(id) && ok;
+    when_ = nullptr;
+    if (condition.type == ValueType::Truth) model().when_clauses.push_back(std::move(progress.clause));
+    return ok;
+  }
+
+  bool ResolveReinit(const ast::Equation& statement) {
+    if (!when_) {
+      diagnostics_.Emit(statement.span, DiagnosticId::EventStatementOutsideWhen, "reinit");
+      return false;
+    }
+    const ast::EquationTarget& target = statement.target;
+    Value value = LowerActionValue(statement.rhs);
+    if (target.name.text == "time") {
+      diagnostics_.Emit(target.name.span, DiagnosticId::ReinitOfNonState, "time", "the independent variable",
+                        "only states change with 'reinit(x, e)'");
+      return false;
+    }
+    std::optional<ElementRef> ref = lowering_->ResolveElement(module_, target.name, target.index, target.span);
+    if (!ref) return false;
+    const Symbol& symbol = *ref->symbol;
+    std::string name = ElementName(symbol, ref->element);
+    if (symbol.kind != DeclKind::State) {
+      std::string remedy = symbol.kind == DeclKind::Discrete
+                               ? fmt::format("assign a discrete with '{} = e;' instead (a state changes with 'reinit(x, e)')", name)
+                               : std::string("only states change with 'reinit(x, e)', and discretes with 'd = e;'");
+      diagnostics_.Emit(target.span, DiagnosticId::ReinitOfNonState, name, DeclKindWithArticle(symbol.kind), remedy)
+          .Note(symbol.declaration->name.span, DiagnosticId::NoteDeclaredHere, symbol.name());
+      return false;
+    }
+    std::uint32_t index = symbol.first + static_cast<std::uint32_t>(ref->element);
+    auto [first, inserted] = when_->reinits.try_emplace(index, statement.span);
+    if (!inserted) {
+      diagnostics_.Emit(target.span, DiagnosticId::ReinitTwiceInWhen, name)
+          .Note(first->second, DiagnosticId::NoteFirstAction, name, "reinitialised");
+      return false;
+    }
+    if (!value.ok()) return false;
+    when_->clause.actions.push_back({ir::WhenAction::Kind::Reinit, index, value.id, {}, statement.span});
+    return true;
+  }
+
+  bool ResolveWhenAssignment(const ast::Equation& equation) {
+    const ast::EquationTarget& target = equation.target;
+    Value value = LowerActionValue(equation.rhs);
+    if (target.name.text == "time") {
+      diagnostics_.Emit(target.name.span, DiagnosticId::AssignInWhenToNonDiscrete, "time", "the independent variable",
+                        "declare a discrete for a value that events change");
+      return false;
+    }
+    std::optional<ElementRef> ref = lowering_->ResolveElement(module_, target.name, target.index, target.span);
+    if (!ref) return false;
+    const Symbol& symbol = *ref->symbol;
+    std::string name = ElementName(symbol, ref->element);
+    if (symbol.kind != DeclKind::Discrete) {
+      std::string remedy =
+          symbol.kind == DeclKind::State
+              ? fmt::format("a state changes at an event with 'reinit({}, e);'", name)
+              : fmt::format("declare it 'discrete {}' to change it at events, or give it its equation outside the when block",
+                            symbol.name());
+      diagnostics_.Emit(target.span, DiagnosticId::AssignInWhenToNonDiscrete, name, DeclKindWithArticle(symbol.kind),
+                        remedy)
+          .Note(symbol.declaration->name.span, DiagnosticId::NoteDeclaredHere, symbol.name());
+      return false;
+    }
+    if (target.suffix != ast::TargetSuffix::None) {
+      diagnostics_.Emit(target.span, DiagnosticId::DefinedTakesNoSuffix, DeclKindName(symbol.kind), name,
+                        target.suffix == ast::TargetSuffix::Ddt ? "ddt" : "residual");
+      return false;
+    }
+    std::uint32_t index = symbol.first + static_cast<std::uint32_t>(ref->element);
+    auto [first, inserted] = when_->assignments.try_emplace(index, equation.span);
+    if (!inserted) {
+      diagnostics_.Emit(target.span, DiagnosticId::AssignedTwiceInWhen, name)
+          .Note(first->second, DiagnosticId::NoteFirstAction, name, "assigned");
+      return false;
+    }
+    discrete_assigned_[index] = true;
+    if (!value.ok()) return false;
+    when_->clause.actions.push_back({ir::WhenAction::Kind::Assign, index, value.id, {}, equation.span});
+    return true;
+  }
+
+  // The new value of a reinit or an assignment: a number, read before the event.
+  Value LowerActionValue(ast::ExprId value) {
+    ReportReadsWithoutPre(module_, value, when_->assigned_discretes, diagnostics_);
+    return lowering_->LowerNumber(module_, value, Context::Equation);
+  }
+
+  bool ResolveTerminate(const ast::Equation& statement) {
+    if (!when_) {
+      diagnostics_.Emit(statement.span, DiagnosticId::EventStatementOutsideWhen, "terminate");
+      return false;
+    }
+    if (statement.reason.size() > kMaxTerminateReasonBytes) {
+      diagnostics_.Emit(statement.reason_span, DiagnosticId::TerminateReasonTooLong, statement.reason.size(),
+                        kMaxTerminateReasonBytes);
+      return false;
+    }
+    ir::WhenAction action;
+    action.kind = ir::WhenAction::Kind::Terminate;
+    action.reason = statement.reason;
+    action.span = statement.span;
+    when_->clause.actions.push_back(std::move(action));
+    return true;
+  }
+
+  void ReportUnassignedDiscretes() {
+    for (const Symbol& symbol : scope().symbols) {
+      if (symbol.kind != DeclKind::Discrete || symbol.size_failed) continue;
+      bool assigned = false;
+      for (std::int64_t element = 0; element < symbol.size && !assigned; ++element) {
+        assigned = discrete_assigned_[symbol.first + element];
+      }
+      if (!assigned) diagnostics_.Emit(symbol.declaration->name.span, DiagnosticId::DiscreteNeverAssigned, symbol.name());
+    }
   }
 
   bool ResolveFor(const ast::Equation& loop) {
@@ -391,6 +557,11 @@ class ModelResolver {
           .Note(ref->symbol->declaration->name.span, DiagnosticId::NoteDeclaredHere, name);
       return std::nullopt;
     }
+    if (kind == DeclKind::Discrete) {
+      diagnostics_.Emit(target.span, DiagnosticId::DiscreteEquationOutsideWhen, name)
+          .Note(ref->symbol->declaration->name.span, DiagnosticId::NoteDeclaredHere, name);
+      return std::nullopt;
+    }
     return ref;
   }
 
@@ -436,6 +607,8 @@ class ModelResolver {
   ModelResolution result_;
   std::unique_ptr<ExprLowering> lowering_;
   EquationSlots slots_;
+  WhenInProgress* when_ = nullptr;
+  std::vector<bool> discrete_assigned_;  // by input: a discrete some when block assigns
   std::int64_t iterations_ = 0;
   bool equations_incomplete_ = false;  // some equations could not be read: missing ones would be noise
   bool limit_reported_ = false;

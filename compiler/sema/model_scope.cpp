@@ -11,6 +11,7 @@ std::string_view DeclKindName(ast::DeclKind kind) {
     case ast::DeclKind::Var: return "var";
     case ast::DeclKind::State: return "state";
     case ast::DeclKind::Algebraic: return "algebraic";
+    case ast::DeclKind::Discrete: return "discrete";
   }
   return "var";
 }
@@ -24,6 +25,7 @@ std::string_view DeclKindWithArticle(ast::DeclKind kind) {
     case ast::DeclKind::Var: return "a var";
     case ast::DeclKind::State: return "a state";
     case ast::DeclKind::Algebraic: return "an algebraic";
+    case ast::DeclKind::Discrete: return "a discrete";
   }
   return "a var";
 }
@@ -37,6 +39,7 @@ std::optional<ir::VarKind> VarKindOf(ast::DeclKind kind) {
     case ast::DeclKind::Var: return ir::VarKind::Var;
     case ast::DeclKind::State: return ir::VarKind::State;
     case ast::DeclKind::Algebraic: return ir::VarKind::Algebraic;
+    case ast::DeclKind::Discrete: return ir::VarKind::Discrete;
   }
   return std::nullopt;
 }

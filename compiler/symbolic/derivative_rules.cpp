@@ -42,6 +42,7 @@ ExprId ChainRule(Simplifier& s, ExprId id, int operand, ExprId seed) {
     case Op::Mul: return times(first ? y : x);
     case Op::Div: return first ? s.Div(seed, y) : s.Neg(s.Div(times(id), y));
     case Op::Neg: return s.Neg(seed);
+    case Op::NoEvent: return seed;
     case Op::Pow: {
       const ir::Node& exponent = s.graph().node(y);
       if (!first) return times(s.Mul(id, s.Make(Op::Log, x)));

@@ -60,6 +60,7 @@ ExprId Simplifier::Make(Op op, ExprId a, ExprId b, ExprId c) {
     case Op::Asin: case Op::Acos: case Op::Atan: case Op::Sinh: case Op::Cosh: case Op::Tanh: case Op::Exp:
     case Op::Log: case Op::Log10: case Op::Log2: case Op::Sqrt: case Op::Cbrt: case Op::Abs: case Op::Sign:
     case Op::Floor: case Op::Ceil: case Op::Atan2: case Op::Hypot: case Op::Min: case Op::Max: case Op::Fmod:
+    case Op::NoEvent:
       return graph_.Make(op, a, b, c);
     case Op::Constant: case Op::Time: case Op::Parameter: case Op::Input: case Op::State: case Op::Algebraic:
     case Op::Derivative: case Op::Defined:
