@@ -6,6 +6,7 @@ add_executable(sema_tests
   functions_test.cpp
   imports_test.cpp
   applications_test.cpp
-  diagnostics_test.cpp)
+  diagnostics_test.cpp
+  events_test.cpp)
 target_link_libraries(sema_tests PRIVATE cdpm_options cdpm_sema GTest::gtest_main GTest::gmock)
 gtest_discover_tests(sema_tests)
