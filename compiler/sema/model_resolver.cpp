@@ -465,7 +465,9 @@ class ModelResolver {
       return false;
     }
     if (statement.reason.size() > kMaxTerminateReasonBytes) {
-      diagnostics_.Emit(statement.reason_span, DiagnosticId::TerminateReasonTooLong, statement.reason.size(),
+      // The caret marks the string's opening quote: a span megabytes long would cost the renderer seconds.
+      SourceSpan opening{statement.reason_span.file, statement.reason_span.begin, statement.reason_span.begin + 1};
+      diagnostics_.Emit(opening, DiagnosticId::TerminateReasonTooLong, statement.reason.size(),
                         kMaxTerminateReasonBytes);
       return false;
     }

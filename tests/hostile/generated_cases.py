@@ -161,8 +161,51 @@ def long_derivative_chain_run():
     return header(0, args="run {file} --stop 0.01", cpu_limit=SCALE_CPU_SECONDS), f"model M {{\n{declarations}  equations {{\n{equations}  }}\n}}\n"
 
 
+def deep_when_blocks():
+    depth = 20_000
+    body = "model M {\n  state x = 1;\n  equations {\n    x.ddt = -x;\n    " + "when x > 0 { " * depth + " }" * depth + "\n  }\n}\n"
+    return header(1, "error: nesting is too deep"), body
+
+
+def huge_when_block():
+    count = 100_000
+    reinits = "".join(f"      reinit(x[{k}], {k});\n" for k in range(count))
+    body = (f"model M {{\n  state x[{count}] = 1;\n  equations {{\n    for i in 0..{count} {{ x[i].ddt = -x[i]; }}\n"
+            f"    when time > 1 {{\n{reinits}    }}\n  }}\n}}\n")
+    return header(0, args="check {file}", cpu_limit=SCALE_CPU_SECONDS), body
+
+
+def unterminated_when_block():
+    statements = "".join(f"      reinit(x, {k});\n" for k in range(10_000))
+    body = "model M {\n  state x = 1;\n  equations {\n    x.ddt = -x;\n    when x < 0 {\n" + statements
+    return header(1, "error: expected '}' at end of when block", "note: to match this '{'"), body
+
+
+def terminate_with_huge_reason():
+    reason = "a" * (10 * MIB)
+    body = one_state_model("-x").replace("    x.ddt = -x;\n", f'    x.ddt = -x;\n    when x < 0.5 {{ terminate("{reason}"); }}\n')
+    return header(1, "error: the reason of 'terminate' is 10485760 bytes long, more than the 4096 allowed"), body
+
+
+def too_many_when_blocks():
+    body = ("model M {\n  state x = 1;\n  discrete n[20000];\n  equations {\n    x.ddt = 1;\n"
+            "    for i in 0..20000 { when x > i { n[i] = 1; } }\n  }\n}\n")
+    return header(1, "error: model 'M' has more than 10000 when blocks once loops are unrolled"), body
+
+
+def many_exclusive_when_blocks():
+    # 10,000 blocks that all assign one discrete, pairwise exclusive: the
+    # check compares every pair (50 million), still in about a second.
+    body = ("model M {\n  state x = 1;\n  discrete mode = 0, d = 0;\n  equations {\n    x.ddt = 1;\n"
+            "    when x > 1 { mode = pre(mode) + 1; }\n"
+            "    for i in 0..9999 { when mode == i { d = i; } }\n  }\n}\n")
+    return header(0, args="check {file}", cpu_limit=SCALE_CPU_SECONDS), body
+
+
 CASES = {case.__name__: case for case in (
     deep_parentheses, deep_unary_minus, deep_power_chain, deep_conditional_chain, deep_call_chain,
     deep_for_loops, wide_sum_expression, long_identifier, long_similar_identifiers, many_errors,
     many_syntax_errors, huge_file, huge_file_run, many_models, doubling_function_chain, doubling_chain_distinct_arguments, many_arguments_to_min,
-    binary_garbage, long_line_diagnostic, long_var_chain_check, long_var_chain_run, long_derivative_chain_run)}
+    binary_garbage, long_line_diagnostic, long_var_chain_check, long_var_chain_run, long_derivative_chain_run,
+    deep_when_blocks, huge_when_block, unterminated_when_block, terminate_with_huge_reason, too_many_when_blocks,
+    many_exclusive_when_blocks)}

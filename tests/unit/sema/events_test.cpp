@@ -231,5 +231,18 @@ model M {
   EXPECT_EQ(result.errors[0].substr(0, 4), "8:19");
 }
 
+TEST(Events, TerminateReasonsUpTo4096BytesAreKept) {
+  auto load = [](std::size_t bytes) {
+    return LoadSource("model M { state x = 1; equations { x.ddt = -x; when x < 0.5 { terminate(\"" +
+                      std::string(bytes, 'r') + "\"); } } }");
+  };
+  LoadResult longest = load(4096);
+  ASSERT_THAT(longest.errors, IsEmpty());
+  EXPECT_EQ(longest.model("M").when_clauses[0].actions[0].reason.size(), 4096u);
+  LoadResult too_long = load(4097);
+  ASSERT_EQ(too_long.errors.size(), 1u);
+  EXPECT_NE(too_long.errors[0].find("4097 bytes long, more than the 4096 allowed"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace cdpm::sema::testing
