@@ -314,7 +314,6 @@ llvm::Value* ModuleEmitter::EmitOp(const ir::Node& node, llvm::Value* a, llvm::V
     case Op::Min: return b_.CreateSelect(b_.CreateFCmpOLT(y(), x()), y(), x());
     case Op::Max: return b_.CreateSelect(b_.CreateFCmpOGT(y(), x()), y(), x());
     case Op::Fmod: return b_.CreateFRem(x(), y());
-    case Op::NoEvent: return a;
     case Op::Constant: case Op::Time: case Op::Parameter: case Op::Input: case Op::State: case Op::Algebraic:
     case Op::Derivative: case Op::Defined:
       CDPM_UNREACHABLE("leaves are read from their slots, never emitted as operations");

@@ -51,7 +51,6 @@ double Apply(Op op, double a, double b, double c) {
     case Op::Min: return b < a ? b : a;
     case Op::Max: return b > a ? b : a;
     case Op::Fmod: return std::fmod(a, b);
-    case Op::NoEvent: return a;
     case Op::Constant: case Op::Time: case Op::Parameter: case Op::Input: case Op::State: case Op::Algebraic:
     case Op::Derivative: case Op::Defined:
       CDPM_UNREACHABLE("ir::Apply is called on operations, never on leaves");

@@ -82,7 +82,6 @@ ExprId ChainRule(Simplifier& s, ExprId id, int operand, ExprId seed) {
     }
     // fmod(x, y) = x - trunc(x / y) * y, and trunc(x / y) = (x - fmod(x, y)) / y.
     case Op::Fmod: return first ? seed : s.Neg(times(s.Div(s.Sub(x, id), y)));
-    case Op::NoEvent: return seed;
     case Op::Less: case Op::LessEqual: case Op::Greater: case Op::GreaterEqual: case Op::Equal: case Op::NotEqual:
     case Op::And: case Op::Or: case Op::Not: case Op::Sign: case Op::Floor: case Op::Ceil:
       CDPM_UNREACHABLE("operations without a derivative (ops.def: None) never reach ChainRule");
