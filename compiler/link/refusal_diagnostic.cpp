@@ -48,6 +48,8 @@ WordedRefusal WordRefusal(const runtime::Refusal& r) {
     case RefusalKind::RouteNamesNoComponent: return Word(DiagnosticId::RouteNamesNoComponent);
     case RefusalKind::RouteOutOfRange: return Word(DiagnosticId::RouteOutOfRange, r.subject, r.object);
     case RefusalKind::InputHasTwoSources: return Word(DiagnosticId::RouteInputHasTwoSources, r.subject);
+    case RefusalKind::TwoComponentsSplitSteps:
+      return Word(DiagnosticId::TwoComponentsSplitSteps, r.subject, r.folder, r.object, r.reason);
     case RefusalKind::MinTimeStepAboveMaxTimeStep:
       return Word(DiagnosticId::MinTimeStepAboveMaxTimeStep, r.value, r.object, r.bound, r.bound);
     case RefusalKind::MinTimeStepAboveSyncStep:

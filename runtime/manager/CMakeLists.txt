@@ -1,4 +1,5 @@
 add_library(cdpm_manager
+  event_handler.cpp
   realtime_pacer.cpp
   run_statistics.cpp
   simulator_manager.cpp

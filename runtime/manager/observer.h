@@ -5,11 +5,13 @@
 
 #include <chrono>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "runtime/integrators/integration_base.h"
+#include "runtime/manager/run_statistics.h"
 
 namespace cdpm::runtime {
 
@@ -38,6 +40,8 @@ struct RunOutcome {
   IntegrationFailure failure;  // SolverFailed
   std::string output_error;    // OutputFailed: the observer's message
   int signal = 0;              // Interrupted: the signal, when the interrupt flag held one
+  // Completed by a `when` block's terminate(reason), at terminated->time.
+  std::optional<Termination> terminated;
 };
 
 class SimulationObserver {

@@ -4,6 +4,7 @@
 // cycle InternalStepsPerCycle and CPU time, and the NotRealTime count.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,23 @@ struct ComponentStatistics {
   std::size_t max_cycle_steps = 0;
   std::size_t state_sets = 0;      // dynamic state selection (CompiledModel::state_sets)
   std::size_t state_switches = 0;  // switches of a state set's states during the run, summed over its sets
+  bool has_events = false;         // CompiledModel::has_events()
+  std::size_t state_events = 0;    // located (or late-detected) state crossings handled
+  std::size_t time_events = 0;
+  std::size_t event_iterations = 0;  // evaluations of relations and conditions during events
 };
+
+// A `when` block's terminate("reason") ended the run at `time`.
+struct Termination {
+  double time = 0;
+  std::string component;  // "model 'Ball'" or "component 'ball'"
+  std::string when_text;  // "when v < 0.01"
+  std::string location;   // "ball.cdpm:12:5" ("" when unknown)
+  std::string reason;
+};
+
+// "terminated at t = 4.2 by when at ball.cdpm:12:5: at rest".
+std::string TerminationText(const Termination& termination);
 
 struct RunStatistics {
   std::vector<ComponentStatistics> components;
@@ -35,6 +52,7 @@ struct RunStatistics {
   double max_cycle_seconds = 0;
   bool realtime = false;
   std::size_t not_realtime_cycles = 0;  // cycles that overran 1/fs when paced
+  std::optional<Termination> terminated;
 
   double MeanCycleSeconds() const { return cycles == 0 ? 0 : compute_seconds / static_cast<double>(cycles); }
   // Simulated time over wall time (or CPU time); 0 when none was measured.

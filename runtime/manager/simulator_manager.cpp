@@ -12,7 +12,7 @@
 #include "cdpm/check.h"
 #include "runtime/integrators/linear_algebra_memory.h"
 #include "runtime/integrators/solver_failure.h"
-#include "runtime/integrators/solver_failure.h"
+#include "runtime/manager/event_handler.h"
 #include "runtime/manager/realtime_pacer.h"
 #include "runtime/manager/state_selection.h"
 
@@ -24,6 +24,7 @@ struct SimulatorManager::Component {
   std::unique_ptr<ModelInstance> instance;
   std::unique_ptr<IntegrationBase> integrator;
   std::unique_ptr<StateSelection> state_selection;  // null without state sets
+  std::unique_ptr<EventHandler> events;             // null without events
   bool outputs_routed = false;  // its outputs feed a route, so they are needed every step
   bool outputs_current = false;
   ComponentStatistics statistics;
@@ -67,6 +68,7 @@ MaybeRefusal SimulatorManager::Setup(const ManagerSettings& settings, std::vecto
     if (MaybeRefusal refusal = AddRoute(route)) return refusal;
   }
   if (MaybeRefusal refusal = CheckMinTimeSteps()) return refusal;
+  if (MaybeRefusal refusal = ChooseSplitter()) return refusal;
   BuildLayout();
   return {};
 }
@@ -94,6 +96,32 @@ MaybeRefusal SimulatorManager::CheckMinTimeSteps() const {
       refusal.folder = settings_.adaptive_time_step ? "1/fs" : "TimeStep";
     }
     return refusal;
+  }
+  return {};
+}
+
+// The component whose events split every component's sync step: one with a
+// `when` that terminates (the last row is at its time), or with event rows
+// any component with events. Two cannot both split: the first to advance
+// would already be past the other's event.
+MaybeRefusal SimulatorManager::ChooseSplitter() {
+  std::string why_first;
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    const CompiledModel& model = *components_[i]->setup.model;
+    const bool terminates = std::any_of(model.when_clauses.begin(), model.when_clauses.end(),
+                                        [](const WhenClause& clause) { return clause.terminates; });
+    if (!terminates && !(settings_.event_rows && model.has_events())) continue;
+    const std::string why = terminates ? "it has a `when` that terminates" : "--event-rows and it has events";
+    if (!splitter_) {
+      splitter_ = i;
+      why_first = why;
+      continue;
+    }
+    return Refusal{.kind = RefusalKind::TwoComponentsSplitSteps,
+                   .subject = components_[*splitter_]->setup.name,
+                   .object = components_[i]->setup.name,
+                   .folder = why_first,
+                   .reason = why};
   }
   return {};
 }
@@ -172,9 +200,11 @@ MaybeRefusal SimulatorManager::AddComponent(ComponentSetup setup) {
   if (!model.state_sets.empty()) {
     component->state_selection = std::make_unique<StateSelection>(model, setup.name.empty() ? "" : who);
   }
+  if (model.has_events()) component->events = std::make_unique<EventHandler>(instance, who);
   component->statistics.name = setup.name;
   component->statistics.algorithm = component->info->name;
   component->statistics.state_sets = model.state_sets.size();
+  component->statistics.has_events = model.has_events();
   component->setup = std::move(setup);
   components_.push_back(std::move(component));
   return {};
@@ -188,7 +218,10 @@ MaybeRefusal SimulatorManager::AddRoute(const Route& route) {
   Component& to = *components_[route.to_component];
   const CompiledModel& source_model = *from.setup.model;
   const bool from_output = route.source == ResultColumn::Source::Output;
-  const std::size_t source_size = from_output ? source_model.output_count : source_model.unknown_count;
+  const bool from_input = route.source == ResultColumn::Source::Input;
+  const std::size_t source_size = from_output  ? source_model.output_count
+                                  : from_input ? source_model.input_count
+                                               : source_model.unknown_count;
   if (route.from_index >= source_size || route.input >= to.setup.model->input_count) {
     return Refusal{.kind = RefusalKind::RouteOutOfRange, .subject = from.setup.name, .object = to.setup.name};
   }
@@ -198,7 +231,9 @@ MaybeRefusal SimulatorManager::AddRoute(const Route& route) {
                      .subject = Prefixed(to.setup.name, to.setup.model->input_names[route.input])};
     }
   }
-  const double* source = from_output ? &from.instance->out[route.from_index] : &from.instance->y[route.from_index];
+  const double* source = from_output  ? &from.instance->out[route.from_index]
+                         : from_input ? &from.instance->u[route.from_index]
+                                      : &from.instance->y[route.from_index];
   from.outputs_routed = from.outputs_routed || from_output;
   links_.push_back({source, &to.instance->u[route.input], &to});
   return {};
@@ -211,8 +246,12 @@ void SimulatorManager::BuildLayout() {
     for (const ResultColumn& column : model.columns) {
       column_owner_.push_back(owner);
       layout_.names.push_back(Prefixed(component->setup.name, column.name));
-      const bool output = column.source == ResultColumn::Source::Output;
-      layout_.values.push_back(output ? &component->instance->out[column.index] : &component->instance->y[column.index]);
+      ModelInstance& instance = *component->instance;
+      switch (column.source) {
+        case ResultColumn::Source::Output: layout_.values.push_back(&instance.out[column.index]); break;
+        case ResultColumn::Source::Input: layout_.values.push_back(&instance.u[column.index]); break;
+        case ResultColumn::Source::Unknown: layout_.values.push_back(&instance.y[column.index]); break;
+      }
     }
   }
 }
@@ -278,42 +317,166 @@ std::size_t SimulatorManager::ShortestStepper() const {
   return leader.value_or(0);
 }
 
+bool SimulatorManager::StartEvents(RunOutcome& outcome) {
+  for (const std::unique_ptr<Component>& component : components_) {
+    if (!component->events) continue;
+    component->outputs_current = false;
+    const Status status = component->events->Start(0.0);
+    if (!status.ok()) {
+      outcome.end = RunEnd::SolverFailed;
+      outcome.failure = status.failure();
+      return false;
+    }
+  }
+  return true;
+}
+
+bool SimulatorManager::Step(std::size_t i, double from, double to, bool early, AdvanceReport& report,
+                            RunOutcome& outcome) {
+  Component& component = *components_[i];
+  Status status = Status::Ok();
+  try {
+    status = component.integrator->Advance(to, early, report);
+  } catch (const std::bad_alloc&) {
+    status = OutOfMemory(*component.info, from, "while stepping");
+  }
+  component.statistics.steps += report.internal_steps;
+  component.statistics.failures += report.rejected_steps;
+  cycle_steps_[i] += report.internal_steps;
+  component.outputs_current = false;
+  if (status.ok() && (early || report.crossing_found) && (!(report.time_reached > from) || report.time_reached > to)) {
+    status = Status::Fail({component.info->name, from, "the step did not advance within the sync step", ""});
+  }
+  if (!status.ok()) {
+    ++component.statistics.failures;
+    outcome.end = RunEnd::SolverFailed;
+    outcome.failure = status.failure();
+    return false;
+  }
+  if (!early && !report.crossing_found) report.time_reached = to;
+  return true;
+}
+
+bool SimulatorManager::AdvanceToEvent(std::size_t i, double from, double to, bool early, double& reached,
+                                      PendingEvent& pending, RunOutcome& outcome) {
+  EventHandler& events = *components_[i]->events;
+  pending = {};
+  reached = from;
+  const double due = events.next_time_event();
+  if (due <= from + TimeEventSnap(from)) {
+    pending.any = pending.time = true;
+    return true;
+  }
+  // A time event ends the advance at its time, exactly; one within rounding of `to` is handled at `to`.
+  const bool time_event_ahead = due <= to + TimeEventSnap(to);
+  const double stop = time_event_ahead && due < to - TimeEventSnap(to) ? due : to;
+  AdvanceReport report;
+  if (!Step(i, from, stop, early, report, outcome)) return false;
+  reached = report.time_reached;
+  pending.time = time_event_ahead && reached == stop;
+  if (report.crossing_found) {
+    pending.crossed = std::move(report.crossed);
+  } else if (Status status = events.Missed(reached, pending.crossed); !status.ok()) {
+    outcome.end = RunEnd::SolverFailed;
+    outcome.failure = status.failure();
+    return false;
+  }
+  pending.any = pending.time || !pending.crossed.empty();
+  return true;
+}
+
+bool SimulatorManager::HandleEvent(std::size_t i, double t, const PendingEvent& pending, RunOutcome& outcome) {
+  Component& component = *components_[i];
+  EventHandler& events = *component.events;
+  component.outputs_current = false;
+  Status status = events.Handle(t, pending.crossed, pending.time);
+  component.statistics.state_events = events.state_events();
+  component.statistics.time_events = events.time_events();
+  component.statistics.event_iterations = events.iterations();
+  if (status.ok() && !events.termination()) {
+    try {
+      status = component.integrator->Restart(t);
+    } catch (const std::bad_alloc&) {
+      status = OutOfMemory(*component.info, t, "while restarting after an event");
+    }
+  }
+  if (!status.ok()) {
+    outcome.end = RunEnd::SolverFailed;
+    outcome.failure = status.failure();
+    return false;
+  }
+  if (events.termination()) outcome.terminated = events.termination();
+  return true;
+}
+
+bool SimulatorManager::AdvanceComponent(std::size_t i, double from, double to, bool early, double& reached,
+                                        RunOutcome& outcome) {
+  Component& component = *components_[i];
+  if (!component.events) {
+    AdvanceReport report;
+    if (!Step(i, from, to, early, report, outcome)) return false;
+    reached = report.time_reached;
+    return true;
+  }
+  double now = from;
+  for (;;) {
+    PendingEvent pending;
+    double stopped = now;
+    if (!AdvanceToEvent(i, now, to, early, stopped, pending, outcome)) return false;
+    const bool advanced = stopped > now;
+    now = stopped;
+    if (pending.any && !HandleEvent(i, now, pending, outcome)) return false;
+    CDPM_CHECK(!outcome.terminated, "a component that terminates splits the sync step");
+    if (now >= to || (early && advanced)) break;
+  }
+  reached = now;
+  return true;
+}
+
+bool SimulatorManager::AdvanceSplit(double t, double target, bool may_stop_early, double& reached,
+                                    RunOutcome& outcome) {
+  const std::size_t splitter = *splitter_;
+  // An event row shows the values before the event: none is needed where a row at that time already does.
+  const auto event_row = [&](double time, bool before) {
+    if (!settings_.event_rows || (before && last_row_time_ == time)) return true;
+    return Record(time, outcome);
+  };
+  double now = t;
+  for (;;) {
+    PendingEvent pending;
+    double stopped = now;
+    if (!AdvanceToEvent(splitter, now, target, may_stop_early, stopped, pending, outcome)) return false;
+    const bool advanced = stopped > now;
+    if (advanced) {
+      for (std::size_t i = 0; i < components_.size(); ++i) {
+        double unused = 0;
+        if (i != splitter && !AdvanceComponent(i, now, stopped, false, unused, outcome)) return false;
+      }
+    }
+    now = stopped;
+    if (pending.any) {
+      if (!event_row(now, true) || !HandleEvent(splitter, now, pending, outcome) || !event_row(now, false)) return false;
+      if (outcome.terminated) break;
+    }
+    if (now >= target || (may_stop_early && advanced)) break;
+  }
+  reached = now;
+  return true;
+}
+
 bool SimulatorManager::AdvanceAll(double t, double target, bool may_stop_early, double& reached,
                                   RunOutcome& outcome) {
+  if (splitter_) return AdvanceSplit(t, target, may_stop_early, reached, outcome);
   // A stretched sync step ends where its leader's step ends; the others follow it there.
   const std::size_t leader = may_stop_early ? ShortestStepper() : 0;
   double sync_end = target;
   for (std::size_t n = 0; n < components_.size(); ++n) {
     // The leader first, then the others in declaration order.
     const std::size_t i = n == 0 ? leader : n - (n <= leader ? 1 : 0);
-    Component& component = *components_[i];
-    AdvanceReport report;
     const bool early = may_stop_early && n == 0;
-    Status status = Status::Ok();
-    try {
-      status = component.integrator->Advance(sync_end, early, report);
-    } catch (const std::bad_alloc&) {
-      status = OutOfMemory(*component.info, t, "while stepping");
-    }
-    component.statistics.steps += report.internal_steps;
-    component.statistics.failures += report.rejected_steps;
-    cycle_steps_[i] += report.internal_steps;
-    component.outputs_current = false;
-    if (!status.ok()) {
-      ++component.statistics.failures;
-      outcome.end = RunEnd::SolverFailed;
-      outcome.failure = status.failure();
-      return false;
-    }
-    if (early) {
-      if (!(report.time_reached > t) || report.time_reached > target) {
-        ++component.statistics.failures;
-        outcome.end = RunEnd::SolverFailed;
-        outcome.failure = {component.info->name, t, "the step did not advance within the sync step", ""};
-        return false;
-      }
-      sync_end = report.time_reached;
-    }
+    double component_reached = sync_end;
+    if (!AdvanceComponent(i, t, sync_end, early, component_reached, outcome)) return false;
+    if (early) sync_end = component_reached;
   }
   reached = sync_end;
   return true;
@@ -394,6 +557,7 @@ bool SimulatorManager::Record(double t, RunOutcome& outcome) {
       return false;
     }
   }
+  last_row_time_ = t;
   for (SimulationObserver* observer : observers_) {
     if (!observer->OnRow(t)) {
       outcome.end = RunEnd::OutputFailed;
@@ -433,6 +597,7 @@ RunOutcome SimulatorManager::Run() {
   if (!StateSelectionAtStart(StartPhase::Choose, outcome)) return Finish(outcome);
   if (!UpdateOutputs(0, true, outcome)) return Finish(outcome);
   Exchange();
+  if (!StartEvents(outcome)) return Finish(outcome);
   if (!InitializeIntegrators(outcome)) return Finish(outcome);
   for (const std::unique_ptr<Component>& component : components_) component->outputs_current = false;
   if (!UpdateOutputs(0, true, outcome)) return Finish(outcome);
@@ -461,13 +626,19 @@ RunOutcome SimulatorManager::Run() {
     double reached = target;
     if (!AdvanceAll(t, target, stretch, reached, outcome)) break;
     ++statistics_.sync_steps;
+    if (outcome.terminated) {  // the last row, at the event
+      t = reached;
+      if (last_row_time_ != t) Record(t, outcome);
+      break;
+    }
     const bool on_grid = reached >= target;
     if (on_grid) k = target_k;
     t = on_grid ? target : reached;
     if (!ReviewStateSelection(t, outcome)) break;
     if (!UpdateOutputs(t, false, outcome)) break;
+    // An event row after an event at this instant is this row already.
     if (on_grid && (k == next_output || k == last)) {
-      if (!Record(t, outcome)) break;
+      if (last_row_time_ != t && !Record(t, outcome)) break;
       next_output += grid_.steps_per_output();
     }
     Exchange();
@@ -483,6 +654,7 @@ RunOutcome SimulatorManager::Run() {
     }
   }
   outcome.time_reached = t;
+  statistics_.terminated = outcome.terminated;
   statistics_.simulated_seconds = t;
   statistics_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   statistics_.cpu_seconds = ProcessCpuSeconds() - cpu_start;

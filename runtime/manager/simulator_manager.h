@@ -16,10 +16,24 @@
 // A component with state sets (dynamic state selection, state_selection.h)
 // chooses its states before its integrator starts, and reviews the choice
 // after 1; when it switches, its integrator restarts at t_k+1.
+//
+// A component with events (event_handler.h) advances in 1 to the end of the
+// step or to its next time event, whichever comes first; where its
+// integrator stops at a crossing, or reaches a time event, or where a
+// relation is found changed after an advance (an algorithm that does not
+// watch crossings: late by at most that advance), the event is handled and
+// the integrator restarts there, and the component continues to the end of
+// the step. Its inputs stay held and routes are still exchanged only in 4.
+// A component that can split the step (one with a `when` that terminates,
+// or any component with events when event rows are wanted) advances first
+// (and leads a stretched step): at each of its events the others advance to
+// the event's time, so that an event row or the last row shows every
+// component at that time. An application may have one such component.
 
 #include <chrono>
 #include <csignal>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,6 +56,8 @@ struct ManagerSettings {
   const volatile std::sig_atomic_t* interrupt_flag = nullptr;
   // Readable once the flag is set (a self-pipe), so that a real-time sleep wakes at once; -1: none.
   int interrupt_fd = -1;
+  // A row just before and one just after each event, at its time (`--event-rows`).
+  bool event_rows = false;
 };
 
 // A parameter, start value or input default set before the run.
@@ -59,7 +75,7 @@ struct ComponentSetup {
   std::vector<ValueOverride> overrides;
 };
 
-// Copies a component's unknown or output to another component's input.
+// Copies a component's unknown, output or discrete (Source::Input) to another component's input.
 struct Route {
   std::size_t from_component = 0;
   ResultColumn::Source source = ResultColumn::Source::Output;
@@ -107,6 +123,7 @@ class SimulatorManager {
   bool StretchesSyncSteps() const;
   StepLimits Limits() const;
   MaybeRefusal CheckMinTimeSteps() const;
+  MaybeRefusal ChooseSplitter();
   // Before the integrators start, each state set's choice; once the start is
   // consistent, the check that the start values the user gave are kept.
   enum class StartPhase : bool { Choose, CheckGivenStarts };
@@ -114,7 +131,24 @@ class SimulatorManager {
   bool InitializeIntegrators(RunOutcome& outcome);
   bool ReviewStateSelection(double t, RunOutcome& outcome);
   std::size_t ShortestStepper() const;
+  bool StartEvents(RunOutcome& outcome);
   bool AdvanceAll(double t, double target, bool may_stop_early, double& reached, RunOutcome& outcome);
+  // Events found by an advance and not yet handled.
+  struct PendingEvent {
+    bool any = false;
+    bool time = false;                   // a time event is due
+    std::vector<std::uint32_t> crossed;  // state crossings
+  };
+  // One Advance of component i from `from` towards `to`, counted in its statistics.
+  bool Step(std::size_t i, double from, double to, bool early, AdvanceReport& report, RunOutcome& outcome);
+  // Component i over [from, to], handling its events on the way.
+  bool AdvanceComponent(std::size_t i, double from, double to, bool early, double& reached, RunOutcome& outcome);
+  // Component i (with events) from `from` to `to` or to its first event, which it leaves pending.
+  bool AdvanceToEvent(std::size_t i, double from, double to, bool early, double& reached, PendingEvent& pending,
+                      RunOutcome& outcome);
+  bool HandleEvent(std::size_t i, double t, const PendingEvent& pending, RunOutcome& outcome);
+  // A sync step led by the component that splits steps (see the top of this file).
+  bool AdvanceSplit(double t, double target, bool may_stop_early, double& reached, RunOutcome& outcome);
   bool UpdateOutputs(double t, bool for_row, RunOutcome& outcome);
   void Exchange();
   bool Record(double t, RunOutcome& outcome);
@@ -131,6 +165,8 @@ class SimulatorManager {
   std::vector<std::size_t> column_owner_;  // the component of each result column
   RunStatistics statistics_;
   std::vector<std::size_t> cycle_steps_;
+  std::optional<std::size_t> splitter_;  // the component that splits sync steps at its events
+  double last_row_time_ = std::numeric_limits<double>::quiet_NaN();  // the time of the last row written
 };
 
 }  // namespace cdpm::runtime

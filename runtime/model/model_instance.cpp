@@ -12,7 +12,13 @@ ModelInstance::ModelInstance(const CompiledModel& model)
       out(model.output_count, 0.0),
       model_(&model),
       scratch_(model.unknown_count, 0.0),
-      work_(model.work_size, 0.0) {}
+      work_(model.work_size, 0.0) {
+  if (model.when_clauses.empty()) return;
+  action_values_.assign(model.output_count, 0);
+  for (const WhenClause& clause : model.when_clauses) {
+    for (const WhenAction& action : clause.actions) action_values_[action.value_output] = 1;
+  }
+}
 
 namespace {
 
@@ -49,7 +55,12 @@ int ModelInstance::CheckFinite(int status, const double* values, const double* y
   if (status != kModelOk) return TakeLoopReport(status);
   std::size_t index = FirstNonFinite(values, size());
   const bool in_output = index == size();
-  if (in_output) index = FirstNonFinite(out.data(), out.size());
+  if (in_output) {
+    index = FirstNonFinite(out.data(), out.size());
+    while (index < out.size() && !action_values_.empty() && action_values_[index] != 0) {
+      index += 1 + FirstNonFinite(out.data() + index + 1, out.size() - index - 1);
+    }
+  }
   if (in_output && index == out.size()) return kModelOk;
   nonfinite_index_ = index;
   nonfinite_in_output_ = in_output;

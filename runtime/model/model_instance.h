@@ -41,8 +41,8 @@ class ModelInstance {
   // their start values (the model's InitializeFn; `preset` may be null).
   int Initialize(const unsigned char* preset);
   // Each returns a ModelStatus; a non-finite derivative, residual or output
-  // (Rhs and Residual compute the outputs too) is kModelNonFinite, with its
-  // index in nonfinite_index().
+  // (Rhs and Residual compute the outputs too; a `when` action's value is not
+  // checked) is kModelNonFinite, with its index in nonfinite_index().
   int Rhs(double t, const double* y, double* ydot);
   int Residual(double t, const double* y, const double* yp, double* res);
   int OdeJacobian(double t, const double* y, double* jac);  // dense, column-major
@@ -79,6 +79,10 @@ class ModelInstance {
   bool nonfinite_in_output_ = false;
   bool nonfinite_is_domain_error_ = false;
   std::optional<LoopFailure> loop_failure_;
+  // 1 for each output that is a `when` action's value (WhenAction::value_output): computed from the values
+  // before an event, it may be undefined between events, so only the event that uses it checks it. Empty
+  // for a model without `when` blocks.
+  std::vector<unsigned char> action_values_;
   std::vector<double> scratch_;
   std::vector<double> work_;  // model().work_size doubles, zero-filled: Newton guesses and large buffers
 };
