@@ -52,6 +52,7 @@ struct RunOptions {
   std::vector<std::string> params;    // --param NAME=VALUE
   std::optional<double> stop, step, fs, output_step;
   bool adaptive = false;
+  bool event_rows = false;
   std::string output;
   bool stats = false;
   bool realtime = false;
@@ -134,7 +135,9 @@ int ReportOutcome(const runtime::RunOutcome& outcome, const runtime::SimulatorMa
     Report(DiagnosticId::NotRealTime, statistics.not_realtime_cycles, statistics.cycles, manager.grid().cycle_period());
   }
   switch (outcome.end) {
-    case runtime::RunEnd::Completed: return kExitSuccess;
+    case runtime::RunEnd::Completed:
+      if (outcome.terminated) Report(DiagnosticId::RunTerminated, runtime::TerminationText(*outcome.terminated));
+      return kExitSuccess;
     case runtime::RunEnd::SolverFailed:
       Report(DiagnosticId::SolverFailed, runtime::FailureMessage(outcome.failure));
       if (!outcome.failure.remedy.empty()) Report(DiagnosticId::SolverFailureRemedy, outcome.failure.remedy);
@@ -369,6 +372,7 @@ int RunCommand(const RunOptions& options) {
   const SignalHandlers handlers;
   plan->settings.interrupt_flag = &g_interrupted;
   plan->settings.interrupt_fd = g_interrupt_pipe[0];
+  plan->settings.event_rows = options.event_rows;
   runtime::SimulatorManager manager;
   if (runtime::MaybeRefusal refusal = manager.Setup(plan->settings, std::move(plan->components), std::move(plan->routes))) {
     ReportRefusal(*refusal);
@@ -399,6 +403,7 @@ void InstallRun(CLI::App& app, int& exit_code) {
   command->add_option("--fs", options->fs, "process frequency, Hz");
   command->add_flag("--adaptive", options->adaptive, "AdaptiveTimeStep = true");
   command->add_option("--output-step", options->output_step, "interval between result rows, s (default 1/fs)");
+  command->add_flag("--event-rows", options->event_rows, "also a row just before and one just after each event, at its time");
   command->add_option("-o", options->output, "results file (default: standard output)");
   command->add_flag("--stats", options->stats, "print solver statistics to standard error at the end");
   command->add_flag("--realtime", options->realtime, "pace cycles to the wall clock; report NotRealTime cycles");

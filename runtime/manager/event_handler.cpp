@@ -20,10 +20,11 @@ std::string Quoted(const std::string& text) { return "`" + text + "`"; }
 
 double TimeEventSnap(double t) { return kTimeEventSnap * std::max(1.0, std::abs(t)); }
 
-EventHandler::EventHandler(ModelInstance& instance, std::string who)
+EventHandler::EventHandler(ModelInstance& instance, std::string who, double largest_step)
     : instance_(instance),
       model_(instance.model()),
       who_(std::move(who)),
+      largest_step_(largest_step),
       condition_before_(model_.when_clauses.size(), 0),
       firings_(model_.when_clauses.size()) {}
 
@@ -209,7 +210,8 @@ Status EventHandler::CheckZeno(double t, std::size_t when) {
     const double ratio = interval / f.interval;
     f.shrinking = interval < f.interval ? f.shrinking + 1 : 0;
     f.interval = interval;
-    if (f.shrinking >= kZenoFirings && interval < kZenoInterval * std::max(1.0, std::abs(t))) {
+    const double short_interval = std::max(kZenoInterval * std::max(1.0, std::abs(t)), kZenoSteps * largest_step_);
+    if (f.shrinking >= kZenoFirings && interval < short_interval) {
       // Intervals shrinking by `ratio` each time add up to interval * ratio / (1 - ratio) more.
       return Fail(t,
                   fmt::format("events accumulate (Zeno behaviour): {} fired {} times in a row, each sooner after the "

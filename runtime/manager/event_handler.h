@@ -20,7 +20,11 @@
 //   kMaxEventIterations passes at one instant (chattering), two fired blocks
 //   setting one variable, a non-finite action value, and Zeno behaviour: a
 //   `when` that fires kZenoFirings times in a row, each time sooner after its
-//   previous firing, the last interval below kZenoInterval * max(1, |t|).
+//   previous firing, the last interval below kZenoInterval * max(1, |t|) or
+//   below kZenoSteps of the largest step the component's algorithm may take
+//   (an algorithm that compares signs at the ends of its steps cannot see a
+//   relation that changes and changes back within one step: a bouncing
+//   ball's flight shorter than a step would fall through the floor).
 
 #include <cstddef>
 #include <cstdint>
@@ -38,6 +42,7 @@ namespace cdpm::runtime {
 inline constexpr int kMaxEventIterations = 100;
 inline constexpr int kZenoFirings = 10;
 inline constexpr double kZenoInterval = 1e-4;
+inline constexpr double kZenoSteps = 2;
 // A time event this close (relative, times max(1, |t|)) to the end of an
 // advance is handled at that end, so that a threshold that is a sync instant
 // up to rounding (0.30000000000000004) leaves no sliver of a step.
@@ -47,8 +52,9 @@ double TimeEventSnap(double t);
 
 class EventHandler {
  public:
-  // `who` names the component in failures ("model 'Ball'", "component 'ball'").
-  EventHandler(ModelInstance& instance, std::string who);
+  // `who` names the component in failures ("model 'Ball'", "component 'ball'");
+  // `largest_step` is the longest step its algorithm may take.
+  EventHandler(ModelInstance& instance, std::string who, double largest_step);
 
   // Before the integrator starts, after the instance's start values.
   Status Start(double t0);
@@ -96,6 +102,7 @@ class EventHandler {
   ModelInstance& instance_;
   const CompiledModel& model_;
   std::string who_;
+  double largest_step_;
   std::vector<unsigned char> condition_before_;  // each when's condition before the current instant
   std::vector<Firings> firings_;
   double next_time_event_ = std::numeric_limits<double>::infinity();

@@ -200,7 +200,11 @@ MaybeRefusal SimulatorManager::AddComponent(ComponentSetup setup) {
   if (!model.state_sets.empty()) {
     component->state_selection = std::make_unique<StateSelection>(model, setup.name.empty() ? "" : who);
   }
-  if (model.has_events()) component->events = std::make_unique<EventHandler>(instance, who);
+  if (model.has_events()) {
+    const double largest_step =
+        component->info->error_estimation ? EffectiveMaxStep(setup.properties, Limits()) : grid_.time_step();
+    component->events = std::make_unique<EventHandler>(instance, who, largest_step);
+  }
   component->statistics.name = setup.name;
   component->statistics.algorithm = component->info->name;
   component->statistics.state_sets = model.state_sets.size();

@@ -36,7 +36,7 @@ std::string FailureMessage(const IntegrationFailure& failure) {
 
 std::string CsvWriter::EndNote(const RunOutcome& outcome) {
   switch (outcome.end) {
-    case RunEnd::Completed: return {};
+    case RunEnd::Completed: return outcome.terminated ? "# run " + TerminationText(*outcome.terminated) + "\n" : "";
     case RunEnd::SolverFailed: return "# run failed: " + FailureMessage(outcome.failure) + "\n";
     case RunEnd::Interrupted:
       return "# run interrupted at t = " + ShortNumber(outcome.time_reached) + BySignal(outcome.signal) + "\n";

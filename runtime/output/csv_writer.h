@@ -7,7 +7,7 @@
 // 0.1 s after the previous flush), so a run
 // that stops keeps every finished row. A run that fails or is interrupted ends
 // its file with a comment line saying so (docs/output.md), so a partial file
-// never looks complete.
+// never looks complete; so does a run that a `when` block terminated.
 
 #include <chrono>
 #include <string>
@@ -27,7 +27,7 @@ class CsvWriter final : public SimulationObserver {
   bool OnEnd(const RunOutcome& outcome) override;
   std::string error() const override { return sink_.error(); }
 
-  // The trailing comment of a run that did not complete; empty for one that did.
+  // The trailing comment of a run that did not complete or was terminated; empty for one that completed.
   static std::string EndNote(const RunOutcome& outcome);
 
  private:

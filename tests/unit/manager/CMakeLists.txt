@@ -1,4 +1,4 @@
-add_library(cdpm_manager_test_support STATIC hand_models.cpp pendulum_models.cpp)
+add_library(cdpm_manager_test_support STATIC event_models.cpp hand_models.cpp pendulum_models.cpp)
 target_link_libraries(cdpm_manager_test_support PUBLIC cdpm_options cdpm_manager)
 
 function(cdpm_manager_test name)
@@ -12,3 +12,4 @@ cdpm_manager_test(manager_simulator_test simulator_manager_test.cpp)
 cdpm_manager_test(manager_csv_writer_test csv_writer_test.cpp)
 cdpm_manager_test(manager_state_choice_test state_choice_test.cpp)
 cdpm_manager_test(manager_state_selection_test state_selection_test.cpp)
+cdpm_manager_test(manager_event_handling_test event_handling_test.cpp)
