@@ -137,9 +137,12 @@ class EventLowering {
     if (!varying_[id] || !IsLowered(node.op) || node.op == Op::NoEvent) return Relive(node, operands);
     const ExprId zero = graph_.Constant(0), one = graph_.Constant(1);
     if (IsOrdering(node.op)) return Memory(id, a, b, "");
-    if (node.op == Op::Abs) {  // x >= 0 ? x : -x
-      const ExprId positive = Memory(graph_.Make(Op::GreaterEqual, x, zero), a, zero, ExprText(model_, id));
-      return graph_.Make(Op::Select, positive, a, graph_.Make(Op::Neg, a));
+    // abs, min and max are continuous: their kink gets a crossing, so a step
+    // ends there, but their value stays live, so that sqrt(max(v, 0)) never
+    // sees the held branch's negative value inside a step past the kink.
+    if (node.op == Op::Abs) {
+      Memory(graph_.Make(Op::GreaterEqual, x, zero), a, zero, ExprText(model_, id));
+      return Relive(node, operands);
     }
     if (node.op == Op::Sign) {  // x > 0 ? 1 : (x < 0 ? -1 : 0), as ir::Apply
       const std::string context = ExprText(model_, id);
@@ -147,9 +150,10 @@ class EventLowering {
       const ExprId negative = Memory(graph_.Make(Op::Less, x, zero), a, zero, context);
       return graph_.Make(Op::Select, positive, one, graph_.Make(Op::Select, negative, graph_.Constant(-1), zero));
     }
-    if (node.op == Op::Min || node.op == Op::Max) {  // y < x ? y : x for min, y > x ? y : x for max, as ir::Apply
+    if (node.op == Op::Min || node.op == Op::Max) {  // the switch of ir::Apply's y < x ? y : x (y > x for max)
       const Op picks_y = node.op == Op::Min ? Op::Less : Op::Greater;
-      return graph_.Make(Op::Select, Memory(graph_.Make(picks_y, y, x), b, a, ExprText(model_, id)), b, a);
+      Memory(graph_.Make(picks_y, y, x), b, a, ExprText(model_, id));
+      return Relive(node, operands);
     }
     CDPM_UNREACHABLE("IsLowered lists the operations Lower rewrites");
   }

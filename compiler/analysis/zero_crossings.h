@@ -13,8 +13,11 @@
 // not strict: `a < b` gives g = b - a, strict; `a >= b` gives g = a - b), or,
 // for `time op T` with T free of unknowns and time, the threshold T of a time
 // event. One relation node of the hash-consed graph is one crossing, wherever
-// it is read. The switches inside abs, sign, min and max are made explicit
-// the same way (abs(x) is `x >= 0 ? x : -x` with the memory of `x >= 0`).
+// it is read. sign's two switches are made explicit the same way (`x > 0 ?
+// 1 : (x < 0 ? -1 : 0)` with the memories of `x > 0` and `x < 0`). The kinks
+// of abs, min and max get crossings too (abs(x): `x >= 0`), so that a step
+// ends at them, but their values stay live: they are continuous, and a held
+// branch would hand sqrt(max(v, 0)) a negative v inside a step past the kink.
 // floor and ceil stay live: their jumps are not located (the integrator steps
 // across them as before). Relations in action values, relations between
 // values only events change (parameters, discretes, inputs), == and != stay

@@ -599,6 +599,9 @@ RunOutcome SimulatorManager::Run() {
 
   RunOutcome outcome;
   if (!StateSelectionAtStart(StartPhase::Choose, outcome)) return Finish(outcome);
+  // Memories settle before any output is routed (a Step's output depends on
+  // its own), then again once every input holds its routed start value.
+  if (!StartEvents(outcome)) return Finish(outcome);
   if (!UpdateOutputs(0, true, outcome)) return Finish(outcome);
   Exchange();
   if (!StartEvents(outcome)) return Finish(outcome);
