@@ -7,6 +7,8 @@
 
 #include "cdpm/check.h"
 #include "compiler/analysis/node_names.h"
+#include "compiler/analysis/start_values.h"
+#include "compiler/ir/expression_walk.h"
 
 namespace cdpm::analysis {
 namespace {
@@ -266,9 +268,89 @@ bool MayHaveEvents(const ir::ResolvedModel& model) {
   return false;
 }
 
+namespace {
+
+// The defined values each after those it reads; values in a cycle are left
+// out (StartValues takes them as 0, their Newton guess).
+std::vector<std::uint32_t> DefinedOrder(const ir::ResolvedModel& model) {
+  std::vector<ExprId> definition(model.defined.size(), kNoExpr);
+  for (const ir::Equation& equation : model.equations) {
+    if (equation.form == ir::EquationForm::Definition) definition.at(equation.target) = equation.rhs;
+  }
+  ir::ExprVisitedSet visited;
+  visited.Reset(model.graph.size());
+  std::vector<ExprId> reachable;
+  auto reads = [&](std::uint32_t d) {
+    std::vector<std::uint32_t> out;
+    if (definition[d] == kNoExpr) return out;
+    reachable.clear();
+    visited.Reset(model.graph.size());
+    ir::ReachableNodes(model.graph, definition[d], visited, reachable);
+    for (ExprId id : reachable) {
+      if (model.graph.node(id).op == Op::Defined) out.push_back(model.graph.node(id).index);
+    }
+    return out;
+  };
+  enum : std::uint8_t { kNew, kOpen, kDone };
+  std::vector<std::uint8_t> state(model.defined.size(), kNew);
+  std::vector<std::uint32_t> order;
+  for (std::uint32_t root = 0; root < model.defined.size(); ++root) {
+    if (state[root] != kNew) continue;
+    std::vector<std::pair<std::uint32_t, std::vector<std::uint32_t>>> stack;
+    stack.emplace_back(root, reads(root));
+    state[root] = kOpen;
+    while (!stack.empty()) {
+      auto& [d, pending] = stack.back();
+      if (pending.empty()) {
+        state[d] = kDone;
+        if (definition[d] != kNoExpr) order.push_back(d);
+        stack.pop_back();
+        continue;
+      }
+      const std::uint32_t next = pending.back();
+      pending.pop_back();
+      if (state[next] != kNew) continue;  // done, or a cycle
+      state[next] = kOpen;
+      stack.emplace_back(next, reads(next));
+    }
+  }
+  return order;
+}
+
+// Each memory's start value: its relation's truth at the model's start values,
+// repeated while one memory's start changes another's relation. The run sets
+// the memories again from the real start; this only keeps its first
+// evaluation on the branches the start is on (a Newton loop started on the
+// wrong branch of a held relation can fail before the run has begun).
+void SettleMemoryStarts(ir::ResolvedModel& model) {
+  const std::vector<std::uint32_t> order = DefinedOrder(model);
+  std::vector<ExprId> definition(model.defined.size(), kNoExpr);
+  for (const ir::Equation& equation : model.equations) {
+    if (equation.form == ir::EquationForm::Definition) definition.at(equation.target) = equation.rhs;
+  }
+  constexpr int kMaxPasses = 8;
+  for (int pass = 0; pass < kMaxPasses; ++pass) {
+    StartValues start(model, order);
+    bool changed = false;
+    for (const ir::CrossingInfo& crossing : model.crossings) {
+      const double value = start.Value(definition.at(crossing.function_output));
+      const double g = crossing.time_sign != 0 ? crossing.time_sign * (0.0 - value) : value;
+      const double truth = (crossing.strict ? g > 0 : g >= 0) ? 1.0 : 0.0;
+      ExprId& memory_start = model.inputs.at(crossing.memory_input).start;
+      if (model.graph.node(memory_start).value == truth) continue;
+      memory_start = model.graph.Constant(truth);
+      changed = true;
+    }
+    if (!changed) return;
+  }
+}
+
+}  // namespace
+
 void LowerEvents(ir::ResolvedModel& model) {
   if (!MayHaveEvents(model)) return;
   EventLowering(model).Run();
+  if (!model.crossings.empty()) SettleMemoryStarts(model);
 }
 
 bool RetargetReinits(const std::vector<ir::Variable>& states_before, ir::ResolvedModel& reduced,

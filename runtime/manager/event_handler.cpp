@@ -26,7 +26,8 @@ EventHandler::EventHandler(ModelInstance& instance, std::string who, double larg
       who_(std::move(who)),
       largest_step_(largest_step),
       condition_before_(model_.when_clauses.size(), 0),
-      firings_(model_.when_clauses.size()) {}
+      firings_(model_.when_clauses.size()),
+      crossings_(model_.crossings.size()) {}
 
 Status EventHandler::Fail(double t, std::string reason, std::string remedy) const {
   return Status::Fail({who_, t, std::move(reason), std::move(remedy)});
@@ -126,6 +127,7 @@ Status EventHandler::Handle(double t, const std::vector<std::uint32_t>& crossed,
   // value it had at t (near zero, where its live sign is not to be trusted).
   std::vector<double> function_at_event(model_.crossings.size(), std::numeric_limits<double>::quiet_NaN());
   for (std::uint32_t i : crossed) {
+    if (Status status = CheckChattering(t, i); !status.ok()) return status;
     function_at_event[i] = instance_.out[model_.crossings[i].function_output];
     SetMemory(i, !Memory(i));
   }
@@ -223,6 +225,22 @@ Status EventHandler::CheckZeno(double t, std::size_t when) {
   }
   f.last = t;
   return Status::Ok();
+}
+
+Status EventHandler::CheckChattering(double t, std::uint32_t crossing) {
+  Crossings& c = crossings_[crossing];
+  const bool rapid = !std::isnan(c.last) && t - c.last < kChatterInterval * std::max(1.0, std::abs(t));
+  c.rapid = rapid ? c.rapid + 1 : 0;
+  c.last = t;
+  if (c.rapid < kChatterCrossings) return Status::Ok();
+  const ZeroCrossing& relation = model_.crossings[crossing];
+  return Fail(t,
+              fmt::format("chattering: the relation {}{} changed {} times in a row, each within {:.3g} s of the "
+                          "previous: the solution slides along its switch (a sliding mode), which events cannot follow",
+                          Quoted(relation.text), relation.location.empty() ? "" : " at " + relation.location,
+                          c.rapid + 1, kChatterInterval * std::max(1.0, std::abs(t))),
+              "switch at two thresholds (hysteresis, as examples/events/relay_hysteresis.cdpm does), or write "
+              "noEvent(...) around the relation to let the solver step across the switch without events");
 }
 
 }  // namespace cdpm::runtime

@@ -24,7 +24,12 @@
 //   below kZenoSteps of the largest step the component's algorithm may take
 //   (an algorithm that compares signs at the ends of its steps cannot see a
 //   relation that changes and changes back within one step: a bouncing
-//   ball's flight shorter than a step would fall through the floor).
+//   ball's flight shorter than a step would fall through the floor); and a
+//   relation that crosses kChatterCrossings times in a row, each within
+//   kChatterInterval * max(1, |t|) of its previous crossing: the solution
+//   slides along the relation's switching surface (a relay without
+//   hysteresis), which events cannot follow, since each only advances time
+//   by the locator's tolerance.
 
 #include <cstddef>
 #include <cstdint>
@@ -43,6 +48,8 @@ inline constexpr int kMaxEventIterations = 100;
 inline constexpr int kZenoFirings = 10;
 inline constexpr double kZenoInterval = 1e-4;
 inline constexpr double kZenoSteps = 2;
+inline constexpr int kChatterCrossings = 50;
+inline constexpr double kChatterInterval = 1e-9;
 // A time event this close (relative, times max(1, |t|)) to the end of an
 // advance is handled at that end, so that a threshold that is a sync instant
 // up to rounding (0.30000000000000004) leaves no sliver of a step.
@@ -95,6 +102,7 @@ class EventHandler {
   bool Condition(std::size_t when) const;
   Status Fire(double t, const std::vector<std::size_t>& fired);
   Status CheckZeno(double t, std::size_t when);
+  Status CheckChattering(double t, std::uint32_t crossing);
   void ScheduleTimeEvents(double t);
   Status Fail(double t, std::string reason, std::string remedy) const;
   std::string Describe(std::size_t when) const;
@@ -105,6 +113,11 @@ class EventHandler {
   double largest_step_;
   std::vector<unsigned char> condition_before_;  // each when's condition before the current instant
   std::vector<Firings> firings_;
+  struct Crossings {  // for the chattering rule
+    double last = std::numeric_limits<double>::quiet_NaN();
+    int rapid = 0;  // consecutive crossings, each within kChatterInterval of the previous
+  };
+  std::vector<Crossings> crossings_;
   double next_time_event_ = std::numeric_limits<double>::infinity();
   std::optional<Termination> termination_;
   std::size_t state_events_ = 0;

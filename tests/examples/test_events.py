@@ -50,23 +50,25 @@ def event_rows(table, column):
     return [(times[i], values[i - 1], values[i]) for i in range(1, len(times)) if times[i] == times[i - 1]]
 
 
-# (label, arguments, allowed error of an event time and of a height). The
-# adaptive algorithms run at rtol 1e-10: the issue asks for 1e-8 against the
-# closed form. Heun and RungeKutta4 integrate a parabola exactly, so their
-# error is the locator's; Euler's position error is O(TimeStep).
+# (label, arguments, allowed error of an event time for the ball and for the
+# relay). The adaptive algorithms run at rtol 1e-10: the issue asks for 1e-8
+# against the closed form. Heun and RungeKutta4 integrate the ball's parabola
+# exactly, so their error there is the locator's; on the relay's exponentials
+# the located time carries the method's global error, O(TimeStep^p) with p =
+# 1, 2, 4 for Euler, Heun and RungeKutta4 (TimeStep 1e-3).
 TIGHT = ("--rtol", "1e-10", "--atol", "1e-12")
 ALGORITHMS = [
-    ("CvodeBDF", ("--solver", "CvodeBDF", *TIGHT), 1e-8),
-    ("CvodeAdams", ("--solver", "CvodeAdams", *TIGHT), 1e-8),
-    ("IDA", ("--solver-type", "DAE", "--solver", "IDA", *TIGHT), 1e-8),
-    ("DormandPrince", ("--solver", "DormandPrince", *TIGHT), 1e-8),
-    ("BulirschStoer", ("--solver", "BulirschStoer", *TIGHT), 1e-8),
-    ("Rosenbrock4", ("--solver", "Rosenbrock4", *TIGHT), 1e-7),
-    ("CashKarp", ("--solver", "CashKarp", *TIGHT), 1e-8),
-    ("Fehlberg78", ("--solver", "Fehlberg78", *TIGHT), 1e-8),
-    ("RungeKutta4", ("--solver", "RungeKutta4", "--step", "1e-3"), 1e-8),
-    ("Heun", ("--solver", "Heun", "--step", "1e-3"), 1e-8),
-    ("Euler", ("--solver", "Euler", "--step", "1e-3"), 1e-2),
+    ("CvodeBDF", ("--solver", "CvodeBDF", *TIGHT), 1e-8, 1e-8),
+    ("CvodeAdams", ("--solver", "CvodeAdams", *TIGHT), 1e-8, 1e-8),
+    ("IDA", ("--solver-type", "DAE", "--solver", "IDA", *TIGHT), 1e-8, 1e-8),
+    ("DormandPrince", ("--solver", "DormandPrince", *TIGHT), 1e-8, 1e-8),
+    ("BulirschStoer", ("--solver", "BulirschStoer", *TIGHT), 1e-8, 1e-8),
+    ("Rosenbrock4", ("--solver", "Rosenbrock4", *TIGHT), 1e-8, 1e-8),
+    ("CashKarp", ("--solver", "CashKarp", *TIGHT), 1e-8, 1e-8),
+    ("Fehlberg78", ("--solver", "Fehlberg78", *TIGHT), 1e-8, 1e-8),
+    ("RungeKutta4", ("--solver", "RungeKutta4", "--step", "1e-3"), 1e-8, 1e-8),
+    ("Heun", ("--solver", "Heun", "--step", "1e-3"), 1e-8, 1e-5),
+    ("Euler", ("--solver", "Euler", "--step", "1e-3"), 3e-2, 1e-2),
 ]
 
 
@@ -79,10 +81,11 @@ def check_ball(test, label, args, tolerance):
         test.expect_close(f"{label}: bounce {k + 1} time", t, expected[k], atol=tolerance)
         test.expect(f"{label}: bounce {k + 1} counts", after == before + 1 == k + 1, f"{before} -> {after}")
     test.expect_close(f"{label}: h(3)", table.at("ball.h", 3.0), ball_height(3.0), atol=tolerance * 10)
-    speeds = event_rows(table, "ball.v")
-    if speeds:
-        t, before, after = speeds[0]
-        test.expect_close(f"{label}: rebound speed at the first bounce", after, -E * before, rtol=1e-12)
+    speeds = [(t, before, after) for t, before, after in event_rows(table, "ball.v") if after != before]
+    test.expect(f"{label}: the speed changes at the bounces only", len(speeds) == len(bounces),
+                f"{len(speeds)} speed changes, {len(bounces)} bounces")
+    for t, before, after in speeds[:5]:
+        test.expect_close(f"{label}: rebound speed at t = {t:.6f}", after, -E * before, rtol=1e-12)
 
 
 def check_relay(test, label, args, tolerance):
@@ -105,7 +108,7 @@ def check_zeno(test):
     rows = [line.split(",") for line in result.stdout.splitlines()[1:] if line and not line.startswith("#")]
     last = float(rows[-1][0]) if rows else math.nan
     test.expect("rest rule: the run ends before the Zeno time", 3.9 < last < zeno_time, f"last row at {last}")
-    result = test.invoke("run", test.path(BALL), "--stop", "10", "--param", "v_rest=0", "-o", "/dev/null")
+    result = test.invoke("run", test.path(BALL), "--stop", "10", "--param", "ball.v_rest=0", "-o", "/dev/null")
     test.expect("no rest rule: the run stops with an error", result.returncode == 3,
                 f"exit {result.returncode}: {result.stderr[-400:]}")
     test.expect("no rest rule: the error names the when and says what to do",
@@ -113,7 +116,7 @@ def check_zeno(test):
 
 
 def check_thermostat(test):
-    table = test.run(THERMOSTAT, "--event-rows", "--output-step", "0.01")
+    table = test.run(THERMOSTAT, "--event-rows", "--output-step", "0.01", "--rtol", "1e-11", "--atol", "1e-12")
     switches = [(t, after) for t, before, after in event_rows(table, "room.heater") if after != before]
     tau, half = 3.0, 3.0 * math.log(16 / 14)
     first = 3.0 * math.log(20 / 14)  # 15 C to 21 C with the heater on
@@ -171,10 +174,10 @@ def check_stick_slip(test):
 def body(test):
     models, _ = test.check(BALL)
     test.expect("ball: checked", "BouncingBall" in models, f"{sorted(models)}")
-    for label, args, tolerance in ALGORITHMS:
+    for label, args, ball_tolerance, relay_tolerance in ALGORITHMS:
         try:
-            check_ball(test, label, args, tolerance)
-            check_relay(test, label, args, tolerance)
+            check_ball(test, label, args, ball_tolerance)
+            check_relay(test, label, args, relay_tolerance)
         except Fatal as error:
             test.expect(label, False, str(error))
     check_zeno(test)

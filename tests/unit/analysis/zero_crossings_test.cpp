@@ -175,7 +175,7 @@ TEST(ZeroCrossings, NoEventKeepsItsRelationsLiveAndDisappears) {
   EXPECT_DOUBLE_EQ(Evaluate(model.graph, rhs, WithMemories(model, LeafValues::Of({-0.5}), {0})), 20.5);
 }
 
-TEST(ZeroCrossings, AbsSignMinAndMaxHoldTheirBranchBetweenEvents) {
+TEST(ZeroCrossings, SignHoldsItsBranchAndAbsMinMaxStayLiveWithCrossingsAtTheirKinks) {
   ModelBuilder b("Kinks");
   std::uint32_t x = b.State("x"), y = b.State("y");
   std::uint32_t a = b.Var("a"), s = b.Var("s"), lo = b.Var("lo"), hi = b.Var("hi");
@@ -204,12 +204,13 @@ TEST(ZeroCrossings, AbsSignMinAndMaxHoldTheirBranchBetweenEvents) {
   EXPECT_EQ(value(lo, -2, truth), -2);
   EXPECT_EQ(value(hi, -2, truth), 1);
   EXPECT_EQ(value(s, 0, {1, 0, 0, 0, 0}), 0);
-  // Past the switch, before the event: each keeps its branch, continued smoothly.
+  // Past the switch, before the event: sign keeps its branch; abs, min and
+  // max, continuous, keep their own values whatever their memories hold.
   const std::vector<double> held = {1, 1, 0, 1, 0};  // as at x = 3
-  EXPECT_EQ(value(a, -2, held), -2);
+  EXPECT_EQ(value(a, -2, held), 2);
   EXPECT_EQ(value(s, -2, held), 1);
-  EXPECT_EQ(value(lo, -2, held), 1);
-  EXPECT_EQ(value(hi, -2, held), -2);
+  EXPECT_EQ(value(lo, -2, held), -2);
+  EXPECT_EQ(value(hi, -2, held), 1);
   // The functions: x for abs and sign's x > 0, -x for x < 0, x - y and y - x.
   LeafValues at = WithMemories(model, LeafValues::Of({-2, 1}), truth);
   EXPECT_EQ(Function(model, 0, at), -2);

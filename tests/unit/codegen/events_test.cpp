@@ -164,10 +164,13 @@ TEST(Events, GeneratedCodeComputesTheHiddenOutputsFromTheMemories) {
   std::vector<double> work(compiled.work_size);
   ASSERT_EQ(compiled.initialize(p.data(), y.data(), yp.data(), u.data(), nullptr, work.data()), runtime::kModelOk);
   EXPECT_EQ(y, (std::vector<double>{1, 0}));
-  for (const runtime::ZeroCrossing& crossing : compiled.crossings) EXPECT_EQ(u[crossing.memory_input], 0);
-
   const runtime::ZeroCrossing& moving_up = compiled.crossings[0];
   const runtime::ZeroCrossing& hit = compiled.crossings[1];
+  // Each memory starts at its relation's truth at the start values (h = 1, v = 0, t = 0).
+  EXPECT_EQ(u[moving_up.memory_input], 1) << "v >= 0";
+  EXPECT_EQ(u[hit.memory_input], 0) << "h < 0";
+  EXPECT_EQ(u[compiled.crossings[2].memory_input], 0) << "time >= t_stop";
+
   const runtime::WhenClause& bounce = compiled.when_clauses[0];
   const std::uint32_t speed = PositionOf(compiled.output_names, "speed");
   const auto evaluate = [&](double t, double h, double v, double hit_memory, double up_memory) {
@@ -185,15 +188,15 @@ TEST(Events, GeneratedCodeComputesTheHiddenOutputsFromTheMemories) {
   EXPECT_EQ(out[bounce.condition_output], 1);
   EXPECT_DOUBLE_EQ(out[bounce.actions[0].value_output], 0.8 * 4.2) << "-e * v";
   EXPECT_EQ(out[bounce.actions[1].value_output], 4) << "bounces + 1";
-  EXPECT_EQ(out[speed], 4.2) << "v >= 0 held false: speed = -v";
+  EXPECT_EQ(out[speed], 4.2) << "abs(v), continuous, is live";
   EXPECT_EQ(out[moving_up.function_output], -4.2) << "g = v";
   EXPECT_EQ(out[compiled.crossings[2].function_output], 2.5) << "the time event's threshold t_stop";
   EXPECT_EQ(out[compiled.when_clauses[1].condition_output], 0) << "its memory is 0";
-  // The same point with the memories the other way: the conditions and the
-  // branch follow the memories, not the live relations.
+  // The same point with the memories the other way: the conditions follow
+  // the memories, not the live relations; abs stays live.
   evaluate(0.3, -0.01, -4.2, 0, 1);
   EXPECT_EQ(out[bounce.condition_output], 0);
-  EXPECT_EQ(out[speed], -4.2) << "v >= 0 held true: speed = v, continued past the switch";
+  EXPECT_EQ(out[speed], 4.2) << "abs(v) whatever the memory of v >= 0";
   EXPECT_DOUBLE_EQ(out[hit.function_output], 0.01);
 }
 
