@@ -12,6 +12,7 @@ Run from the repository root: /usr/bin/python3 bench/event_accuracy.py build/com
 import csv
 import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -76,5 +77,6 @@ for name in ADAPTIVE + FIXED:
         else:
             switches = events(names_r, rows_r, "loop.u")
             relay_error = max(abs(t - r) for (t, _), r in zip(switches, SWITCHES)) if len(switches) == 9 else math.inf
-        steps = stats[0].split("steps")[0].split()[-1] if stats else "?"
+        found = re.search(r"steps (\d+)", stats[0]) if stats else None
+        steps = found.group(1) if found else "?"
         print(f"| {name} | {label} | {bounce_error:.2g} | {abs(h3 - height(3)):.2g} | {relay_error:.2g} | {steps} | {wall_ball + wall_relay:.3f} s |")
