@@ -39,6 +39,9 @@ class EventLowering {
       const ExprId rhs = Rebuild(model_.equations[e].rhs, false);
       model_.equations[e].rhs = rhs;
     }
+    // In a condition a kink needs no crossing of its own: the relation that
+    // reads it has one. (Equations come first, so a kink they share has one.)
+    in_equations_ = false;
     for (std::size_t k = 0; k < model_.when_clauses.size(); ++k) LowerWhen(k);
   }
 
@@ -143,7 +146,7 @@ class EventLowering {
     // ends there, but their value stays live, so that sqrt(max(v, 0)) never
     // sees the held branch's negative value inside a step past the kink.
     if (node.op == Op::Abs) {
-      Memory(graph_.Make(Op::GreaterEqual, x, zero), a, zero, ExprText(model_, id));
+      if (in_equations_) Memory(graph_.Make(Op::GreaterEqual, x, zero), a, zero, ExprText(model_, id));
       return Relive(node, operands);
     }
     if (node.op == Op::Sign) {  // x > 0 ? 1 : (x < 0 ? -1 : 0), as ir::Apply
@@ -154,7 +157,7 @@ class EventLowering {
     }
     if (node.op == Op::Min || node.op == Op::Max) {  // the switch of ir::Apply's y < x ? y : x (y > x for max)
       const Op picks_y = node.op == Op::Min ? Op::Less : Op::Greater;
-      Memory(graph_.Make(picks_y, y, x), b, a, ExprText(model_, id));
+      if (in_equations_) Memory(graph_.Make(picks_y, y, x), b, a, ExprText(model_, id));
       return Relive(node, operands);
     }
     CDPM_UNREACHABLE("IsLowered lists the operations Lower rewrites");
@@ -256,6 +259,7 @@ class EventLowering {
   std::vector<ExprId> lowered_, live_;  // by original node: its lowered form outside and inside noEvent
   std::unordered_map<ExprId, std::uint32_t> crossing_of_;  // ordering node -> index into model_.crossings
   SourceSpan span_;  // the equation or `when` being lowered
+  bool in_equations_ = true;  // false while lowering `when` conditions
 };
 
 }  // namespace

@@ -17,7 +17,8 @@
 // 1 : (x < 0 ? -1 : 0)` with the memories of `x > 0` and `x < 0`). The kinks
 // of abs, min and max get crossings too (abs(x): `x >= 0`), so that a step
 // ends at them, but their values stay live: they are continuous, and a held
-// branch would hand sqrt(max(v, 0)) a negative v inside a step past the kink.
+// branch would hand sqrt(max(v, 0)) a negative v inside a step past the kink
+// (in a `when` condition a kink needs none: the relation that reads it has one).
 // floor and ceil stay live: their jumps are not located (the integrator steps
 // across them as before). Relations in action values, relations between
 // values only events change (parameters, discretes, inputs), == and != stay
