@@ -102,16 +102,21 @@ MaybeRefusal SimulatorManager::CheckMinTimeSteps() const {
 
 // The component whose events split every component's sync step: one with a
 // `when` that terminates (the last row is at its time), or with event rows
-// any component with events. Two cannot both split: the first to advance
-// would already be past the other's event.
+// any component with state events. Two cannot both split: the first to
+// advance would already be past the other's event. Time events need no
+// splitter: they are known before the step, so with event rows every
+// component's step ends at every component's time events.
 MaybeRefusal SimulatorManager::ChooseSplitter() {
   std::string why_first;
   for (std::size_t i = 0; i < components_.size(); ++i) {
     const CompiledModel& model = *components_[i]->setup.model;
     const bool terminates = std::any_of(model.when_clauses.begin(), model.when_clauses.end(),
                                         [](const WhenClause& clause) { return clause.terminates; });
-    if (!terminates && !(settings_.event_rows && model.has_events())) continue;
-    const std::string why = terminates ? "it has a `when` that terminates" : "--event-rows and it has events";
+    const bool state_events = std::any_of(model.crossings.begin(), model.crossings.end(),
+                                          [](const ZeroCrossing& crossing) { return !crossing.time_event(); });
+    if (settings_.event_rows && model.has_events()) split_for_event_rows_ = true;
+    if (!terminates && !(settings_.event_rows && state_events)) continue;
+    const std::string why = terminates ? "it has a `when` that terminates" : "--event-rows and it has state events";
     if (!splitter_) {
       splitter_ = i;
       why_first = why;
@@ -439,27 +444,57 @@ bool SimulatorManager::AdvanceComponent(std::size_t i, double from, double to, b
 
 bool SimulatorManager::AdvanceSplit(double t, double target, bool may_stop_early, double& reached,
                                     RunOutcome& outcome) {
-  const std::size_t splitter = *splitter_;
   // An event row shows the values before the event: none is needed where a row at that time already does.
   const auto event_row = [&](double time, bool before) {
     if (!settings_.event_rows || (before && last_row_time_ == time)) return true;
     return Record(time, outcome);
   };
+  // With event rows, the components other than the splitter have time events
+  // only (ChooseSplitter): they are met here, with rows, not inside their advance.
+  const auto scheduled = [&](std::size_t i) {
+    return settings_.event_rows && components_[i]->events && (!splitter_ || i != *splitter_);
+  };
+  const auto due_at = [&](double time) {
+    std::vector<std::size_t> due;
+    for (std::size_t i = 0; i < components_.size(); ++i) {
+      if (scheduled(i) && components_[i]->events->next_time_event() <= time + TimeEventSnap(time)) due.push_back(i);
+    }
+    return due;
+  };
   double now = t;
   for (;;) {
+    std::vector<std::size_t> due = due_at(now);
     PendingEvent pending;
-    double stopped = now;
-    if (!AdvanceToEvent(splitter, now, target, may_stop_early, stopped, pending, outcome)) return false;
-    const bool advanced = stopped > now;
-    if (advanced) {
+    bool advanced = false;
+    if (due.empty()) {
+      double stop = target;
       for (std::size_t i = 0; i < components_.size(); ++i) {
-        double unused = 0;
-        if (i != splitter && !AdvanceComponent(i, now, stopped, false, unused, outcome)) return false;
+        if (scheduled(i)) stop = std::min(stop, components_[i]->events->next_time_event());
       }
+      if (stop > target - TimeEventSnap(target)) stop = target;
+      double stopped = stop;
+      if (splitter_ && !AdvanceToEvent(*splitter_, now, stop, may_stop_early, stopped, pending, outcome)) return false;
+      advanced = stopped > now;
+      for (std::size_t i = 0; advanced && i < components_.size(); ++i) {
+        if (splitter_ && i == *splitter_) continue;
+        double unused = 0;
+        AdvanceReport report;
+        const bool ok = scheduled(i) ? Step(i, now, stopped, false, report, outcome)
+                                     : AdvanceComponent(i, now, stopped, false, unused, outcome);
+        if (!ok) return false;
+      }
+      now = stopped;
+      due = due_at(now);
     }
-    now = stopped;
-    if (pending.any) {
-      if (!event_row(now, true) || !HandleEvent(splitter, now, pending, outcome) || !event_row(now, false)) return false;
+    if (pending.any || !due.empty()) {
+      if (!event_row(now, true)) return false;
+      if (pending.any && !HandleEvent(*splitter_, now, pending, outcome)) return false;
+      for (std::size_t i : due) {
+        PendingEvent time_event;
+        time_event.any = time_event.time = true;
+        if (!HandleEvent(i, now, time_event, outcome)) return false;
+      }
+      if (!event_row(now, false)) return false;
       if (outcome.terminated) break;
     }
     if (now >= target || (may_stop_early && advanced)) break;
@@ -470,7 +505,7 @@ bool SimulatorManager::AdvanceSplit(double t, double target, bool may_stop_early
 
 bool SimulatorManager::AdvanceAll(double t, double target, bool may_stop_early, double& reached,
                                   RunOutcome& outcome) {
-  if (splitter_) return AdvanceSplit(t, target, may_stop_early, reached, outcome);
+  if (splitter_ || split_for_event_rows_) return AdvanceSplit(t, target, may_stop_early, reached, outcome);
   // A stretched sync step ends where its leader's step ends; the others follow it there.
   const std::size_t leader = may_stop_early ? ShortestStepper() : 0;
   double sync_end = target;

@@ -166,6 +166,7 @@ class SimulatorManager {
   RunStatistics statistics_;
   std::vector<std::size_t> cycle_steps_;
   std::optional<std::size_t> splitter_;  // the component that splits sync steps at its events
+  bool split_for_event_rows_ = false;    // --event-rows and some component has events
   double last_row_time_ = std::numeric_limits<double>::quiet_NaN();  // the time of the last row written
 };
 

@@ -341,11 +341,40 @@ TEST(EventHandling, TwoComponentsThatSplitStepsAreRefused) {
   refusal = rows.Setup(WithEventRows(Timing(1e-3, 100, 1)),
                        {Component("a", Relay(), "WatchingRk4"), Component("b", Relay(), "WatchingRk4")}, {});
   ASSERT_TRUE(refusal);
-  EXPECT_EQ(refusal->folder, "--event-rows and it has events");
+  EXPECT_EQ(refusal->folder, "--event-rows and it has state events");
 
   SimulatorManager without_rows;
   EXPECT_FALSE(without_rows.Setup(Timing(1e-3, 100, 1),
                                   {Component("a", Relay(), "WatchingRk4"), Component("b", Relay(), "WatchingRk4")}, {}));
+}
+
+// With event rows, components whose events are time events only need no
+// splitter: every component's step ends at each of their times, where a row
+// pair shows everyone. Two rate steps, at T = 0.25 (a sync instant) and at
+// T = 0.6234 (inside a step), beside the relay, whose state events split.
+TEST(EventHandling, TimeEventsOfSeveralComponentsGetEventRows) {
+  ComponentSetup late = Component("late", RateStep(), "RungeKutta4");
+  late.overrides.push_back({ValueOverride::Slot::Parameter, 0, 0.6234});
+  const EventRun run = RunEvents(WithEventRows(Timing(1e-3, 100, 1)),
+                                 {Component("early", RateStep(), "RungeKutta4"), late,
+                                  Component("relay", Relay(), "WatchingRk4")});
+  ASSERT_EQ(run.outcome.end, RunEnd::Completed);
+  // Columns: time, early.x, early.rate, late.x, late.rate, relay.x, relay.drive.
+  const auto x_of = [](double t, double T) { return t < T ? t : T + 3 * (t - T); };
+  for (double T : {0.25, 0.6234}) {
+    std::vector<std::vector<double>> at;
+    for (const auto& row : run.rows) {
+      if (std::abs(row[0] - T) < 1e-12) at.push_back(row);
+    }
+    ASSERT_EQ(at.size(), 2u) << "a row before and a row after the time event at " << T;
+    EXPECT_EQ(at[0][0], T);
+    const std::size_t rate = T == 0.25 ? 2 : 4;
+    EXPECT_EQ(at[0][rate], 1) << "before";
+    EXPECT_EQ(at[1][rate], 3) << "after";
+    EXPECT_NEAR(at[0][1], x_of(T, 0.25), 1e-12);
+    EXPECT_NEAR(at[0][3], x_of(T, 0.6234), 1e-12);
+    EXPECT_NEAR(at[0][5], 1 - std::exp(-T), 1e-9) << "the relay's x = 1 - exp(-t) before its first switch at ln 2";
+  }
 }
 
 // The relay's discrete drive, routed to an integrator y' = u: the routed value
