@@ -139,12 +139,9 @@ class ControlledOdeintAlgorithm final : public IntegrationBase {
         },
         located);
     if (status != kModelOk) throw odeint_support::ModelEvaluationError{status, step_start_};
-    std::copy(watch_.located_y().begin(), watch_.located_y().end(), component_->y.begin());
+    watch_.StopAt(located, report);
     t_ = located.time;
     armed_ = false;
-    report.time_reached = t_;
-    report.crossing_found = true;
-    report.crossed = std::move(located.crossed);
     return Status::Ok();
   }
 

@@ -140,6 +140,13 @@ int CrossingWatch::Locate(const SolutionAt& solution_at, LocatedCrossing& locate
   return kModelOk;
 }
 
+void CrossingWatch::StopAt(LocatedCrossing& located, AdvanceReport& report) const {
+  std::copy(y_hi_.begin(), y_hi_.end(), component_->y.begin());
+  report.time_reached = located.time;
+  report.crossing_found = true;
+  report.crossed = std::move(located.crossed);
+}
+
 void CrossingWatch::AcceptRightEnd(LocatedCrossing& located) const {
   located.time = t_hi_;
   located.crossed.clear();

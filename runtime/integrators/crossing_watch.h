@@ -24,6 +24,7 @@
 #include <functional>
 #include <vector>
 
+#include "runtime/integrators/integration_base.h"
 #include "runtime/model/model_instance.h"
 
 namespace cdpm::runtime {
@@ -73,6 +74,9 @@ class CrossingWatch {
   // The right end of the last Check that changed as the crossing, for a
   // solver that located it itself.
   void AcceptRightEnd(LocatedCrossing& located) const;
+  // After a successful Locate: the component's y at the located time, and
+  // `report` saying that Advance stopped there at those crossings.
+  void StopAt(LocatedCrossing& located, AdvanceReport& report) const;
   // The solution at the located time (valid after a successful Locate).
   const std::vector<double>& located_y() const { return y_hi_; }
   const std::vector<double>& located_yp() const { return yp_hi_; }

@@ -145,13 +145,10 @@ class DenseOdeintAlgorithm final : public IntegrationBase {
         watch_.Locate([&](double t, std::vector<double>& y, std::vector<double>&) { return SolutionAt(t, y); },
                       located);
     if (status != kModelOk) throw odeint_support::ModelEvaluationError{status, step_start_};
-    std::copy(watch_.located_y().begin(), watch_.located_y().end(), component_->y.begin());
+    watch_.StopAt(located, report);
     t_ = located.time;
     restart_ = true;
     armed_ = false;
-    report.time_reached = t_;
-    report.crossing_found = true;
-    report.crossed = std::move(located.crossed);
     return true;
   }
 

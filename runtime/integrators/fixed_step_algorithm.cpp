@@ -101,12 +101,9 @@ Status FixedStepAlgorithm::StopAtCrossing(AdvanceReport& report) {
     std::copy(y_before_step_.begin(), y_before_step_.end(), component_->y.begin());
     return ModelFailure(Info(), step_start, status, *component_, kNonFiniteRemedy);
   }
-  std::copy(watch_.located_y().begin(), watch_.located_y().end(), component_->y.begin());
+  watch_.StopAt(located, report);
   t_ = located.time;
   armed_ = false;
-  report.time_reached = t_;
-  report.crossing_found = true;
-  report.crossed = std::move(located.crossed);
   return Status::Ok();
 }
 

@@ -92,12 +92,9 @@ class Midpoint final : public IntegrationBase {
             },
             located);
         if (status != kModelOk) return Fail(status);
-        y = watch_.located_y();
+        watch_.StopAt(located, report);
         t_ = located.time;
         armed_ = false;
-        report.time_reached = t_;
-        report.crossing_found = true;
-        report.crossed = located.crossed;
         return Status::Ok();
       }
     }
