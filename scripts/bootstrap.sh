@@ -15,7 +15,8 @@ packages=(
   libsundials-dev libsuitesparse-dev
   libboost-dev libeigen3-dev tao-pegtl-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox python3
+  libopenmpi-dev openmpi-bin
+  gnuplot-nox python3 python3-numpy python3-scipy
 )
 
 missing=()

@@ -36,6 +36,7 @@ LAYERS = [
     (12, "runtime/integrators", "the integration algorithms"),
     (13, "runtime/manager", "the SimulatorManager"),
     (14, "runtime/output", "CSV, plots, progress"),
+    (14, "runtime/system", "a system of applications: threads, MPI, the exchange at synchronisation instants"),
     (15, "compiler/link", "an application linked to its compiled models, and run"),
     (16, "compiler/driver", "the cdpm program"),
 ]

@@ -177,9 +177,43 @@ struct Application {
   std::vector<Connection> connections;
 };
 
+// An application placed in a system: `application plant : Plant { rank = 1; }`.
+struct SystemMember {
+  std::string name;                  // prefixes its result columns: "plant.motor.speed"
+  std::uint32_t application = 0;     // index into Program::applications
+  std::optional<std::uint32_t> rank;  // the MPI rank it runs on; none: round robin
+  SourceSpan span;
+};
+
+// One end of a connection between two applications of a system.
+struct SystemSignalEnd {
+  std::uint32_t member = 0;  // index into System::members
+  SignalEnd signal;          // its component and variable, as in that application's connections
+};
+
+struct SystemConnection {
+  SystemSignalEnd from;
+  SystemSignalEnd to;
+  SourceSpan span;
+};
+
+// `system NAME { fs = ...; StopTime = ...; application ...; connect ...; }`:
+// applications that run on their own between synchronisation instants every
+// 1/fs, where the routed values cross (docs/systems.md).
+struct System {
+  std::string name;
+  SourceSpan span;
+  bool in_main_file = true;
+  double fs = 100;        // Hz; every member's cycle divides 1/fs
+  double stop_time = 10;  // replaces every member's StopTime
+  std::vector<SystemMember> members;
+  std::vector<SystemConnection> connections;
+};
+
 struct Program {
   std::vector<ResolvedModel> models;
   std::vector<Application> applications;
+  std::vector<System> systems;
 };
 
 }  // namespace cdpm::ir

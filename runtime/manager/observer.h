@@ -38,6 +38,7 @@ struct RunOutcome {
   RunEnd end = RunEnd::Completed;
   double time_reached = 0;
   IntegrationFailure failure;  // SolverFailed
+  std::string failed_component;  // SolverFailed: the component's name, where known ("" for a single model)
   std::string output_error;    // OutputFailed: the observer's message
   int signal = 0;              // Interrupted: the signal, when the interrupt flag held one
   // Completed by a `when` block's terminate(reason), at terminated->time.

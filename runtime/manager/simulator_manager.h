@@ -103,7 +103,29 @@ class SimulatorManager {
 
   void AddObserver(SimulationObserver& observer) { observers_.push_back(&observer); }
 
+  // Prepare, Begin, AdvanceTo(StopTime), Finish.
   RunOutcome Run();
+
+  // Stepping, for a system of applications (runtime/system/system_runner.h),
+  // which sets inputs from other applications after Prepare, after Begin and
+  // after each AdvanceTo. False when the run ended (the outcome says why).
+  // The start up to the first exchange of routed signals.
+  bool Prepare(RunOutcome& outcome);
+  // The integrators' start, with the inputs set since Prepare.
+  bool Begin(RunOutcome& outcome);
+  // Sync steps until `time`, a grid instant or StopTime, with the inputs set
+  // since the last call held; the first call writes the row at 0 first.
+  bool AdvanceTo(double time, RunOutcome& outcome);
+  bool finished() const;  // StopTime reached, or a `when` terminated the run
+  // The statistics completed and the observers told; the last call.
+  RunOutcome Finish(RunOutcome outcome);
+
+  // Where a component's unknown, output or discrete (Source::Input) lives,
+  // for a route out of the application; its outputs are then kept current at
+  // every sync step. Nullptr when out of range.
+  const double* RoutedSource(std::size_t component, ResultColumn::Source source, std::uint32_t index);
+  // A component's input, set from outside between the stepping calls.
+  void SetInput(std::size_t component, std::uint32_t input, double value);
 
   const TimeGrid& grid() const { return grid_; }
   const ResultLayout& layout() const { return layout_; }
@@ -154,7 +176,6 @@ class SimulatorManager {
   bool Record(double t, RunOutcome& outcome);
   void EndCycle(std::size_t index, double end_time, double compute_seconds,
                 std::chrono::steady_clock::time_point wall_clock);
-  RunOutcome Finish(RunOutcome outcome);
 
   ManagerSettings settings_;
   TimeGrid grid_;
