@@ -7,6 +7,7 @@ add_library(cdpm_link
   embedding.cpp
   component_analysis.cpp
   link_application.cpp
+  link_system.cpp
   refusal_diagnostic.cpp
   run_target.cpp)
 target_link_libraries(cdpm_link PUBLIC cdpm_options cdpm_ir cdpm_diagnostics cdpm_refusal cdpm_analysis cdpm_manager cdpm_output

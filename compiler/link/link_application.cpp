@@ -72,6 +72,51 @@ std::vector<std::string> SettableNames(const runtime::CompiledModel& model, cons
   return names;
 }
 
+// Where a connection end lives in its component's compiled model: the
+// resolved model names it, the compiled one has it under that name.
+bool ResolveSignalEnd(std::span<const ir::ResolvedModel> models, CompiledApplication app, const ir::SignalEnd& end,
+                      runtime::ResultColumn::Source& source, std::uint32_t& index, DiagnosticEngine& diagnostics) {
+  const ir::ResolvedModel& model = models[app.application.components.at(end.component).model];
+  const runtime::CompiledModel& code = *app.code[end.component].model;
+  std::string name;
+  const std::vector<std::string>* names = &code.unknown_names;
+  source = runtime::ResultColumn::Source::Unknown;
+  switch (end.kind) {
+    case ir::VarKind::State: name = model.states.at(end.index).name; break;
+    case ir::VarKind::Algebraic:
+      name = model.algebraics.at(end.index).name;
+      // Solved as an ODE, a DAE computes its algebraics after its outputs in `out`.
+      if (!code.dae) {
+        names = &code.output_names;
+        source = runtime::ResultColumn::Source::Output;
+      }
+      break;
+    case ir::VarKind::Output:
+      name = model.defined.at(end.index).name;
+      names = &code.output_names;
+      source = runtime::ResultColumn::Source::Output;
+      break;
+    case ir::VarKind::Input:
+      name = model.inputs.at(end.index).name;
+      names = &code.input_names;
+      break;
+    case ir::VarKind::Discrete:  // a source: the model holds it in u
+      name = model.inputs.at(end.index).name;
+      names = &code.input_names;
+      source = runtime::ResultColumn::Source::Input;
+      break;
+    case ir::VarKind::Parameter:
+    case ir::VarKind::Var: CDPM_UNREACHABLE("sema connects only outputs, states, algebraics and inputs");
+  }
+  auto found = std::find(names->begin(), names->end(), name);
+  if (found == names->end()) {
+    diagnostics.Emit(SourceSpan{}, DiagnosticId::SignalEndNotCompiled, code.name, name);
+    return false;
+  }
+  index = static_cast<std::uint32_t>(found - names->begin());
+  return true;
+}
+
 // The state of linking one request: which algorithms the components use.
 class Linker {
  public:
@@ -206,19 +251,22 @@ class Linker {
       std::vector<Settable> slots;
       if (owner != nullptr) slots = FindSettable(*owner->model, member);
       if (slots.empty()) {
+        // In a system, names are written MEMBER.COMPONENT.NAME.
+        const std::string member_prefix = request_.member.empty() ? "" : request_.member + ".";
         std::string hint;
         if (!target_.single_model && name.find('.') == std::string::npos) {
-          hint = "; inside an application write COMPONENT.NAME";
+          hint = member_prefix.empty() ? "; inside an application write COMPONENT.NAME"
+                                       : "; inside a system write APPLICATION.COMPONENT.NAME";
         } else {
           std::vector<std::string> all_names;
           for (const runtime::ComponentSetup& setup : setups) {
             for (std::string& known : SettableNames(*setup.model, setup.name.empty() ? "" : setup.name + ".")) {
-              all_names.push_back(std::move(known));
+              all_names.push_back(member_prefix + known);
             }
           }
-          hint = sema::SuggestionSuffix(name, all_names);
+          hint = sema::SuggestionSuffix(member_prefix + name, all_names);
         }
-        diagnostics_.Emit(SourceSpan{}, DiagnosticId::NoSuchSettable, name, hint);
+        diagnostics_.Emit(SourceSpan{}, DiagnosticId::NoSuchSettable, member_prefix + name, hint);
         return false;
       }
       for (const Settable& slot : slots) owner->overrides.push_back(ToOverride(slot, assignment->value));
@@ -226,61 +274,12 @@ class Linker {
     return true;
   }
 
-  // Where a connection end lives in its component's compiled model: the
-  // resolved model names it, the compiled one has it under that name.
-  bool ResolveSignalEnd(const ir::SignalEnd& end, runtime::ResultColumn::Source& source, std::uint32_t& index) {
-    const ir::ResolvedModel& model = models_[target_.application.components.at(end.component).model];
-    const runtime::CompiledModel& code = *code_[end.component].model;
-    std::string name;
-    const std::vector<std::string>* names = &code.unknown_names;
-    source = runtime::ResultColumn::Source::Unknown;
-    switch (end.kind) {
-      case ir::VarKind::State: name = model.states.at(end.index).name; break;
-      case ir::VarKind::Algebraic:
-        name = model.algebraics.at(end.index).name;
-        // Solved as an ODE, a DAE computes its algebraics after its outputs in `out`.
-        if (!code.dae) {
-          names = &code.output_names;
-          source = runtime::ResultColumn::Source::Output;
-        }
-        break;
-      case ir::VarKind::Output:
-        name = model.defined.at(end.index).name;
-        names = &code.output_names;
-        source = runtime::ResultColumn::Source::Output;
-        break;
-      case ir::VarKind::Input:
-        name = model.inputs.at(end.index).name;
-        names = &code.input_names;
-        break;
-      case ir::VarKind::Discrete:  // a source: the model holds it in u
-        name = model.inputs.at(end.index).name;
-        names = &code.input_names;
-        source = runtime::ResultColumn::Source::Input;
-        break;
-      case ir::VarKind::Parameter:
-      case ir::VarKind::Var: CDPM_UNREACHABLE("sema connects only outputs, states, algebraics and inputs");
-    }
-    auto found = std::find(names->begin(), names->end(), name);
-    if (found == names->end()) {
-      diagnostics_.Emit(SourceSpan{}, DiagnosticId::SignalEndNotCompiled, code.name, name);
-      return false;
-    }
-    index = static_cast<std::uint32_t>(found - names->begin());
-    return true;
-  }
-
   bool Routes(std::vector<runtime::Route>& routes) {
+    const CompiledApplication app{target_.application, code_};
     for (const ir::Connection& connection : target_.application.connections) {
-      runtime::Route route;
-      route.from_component = connection.from.component;
-      route.to_component = connection.to.component;
-      runtime::ResultColumn::Source destination{};
-      if (!ResolveSignalEnd(connection.from, route.source, route.from_index) ||
-          !ResolveSignalEnd(connection.to, destination, route.input)) {
-        return false;
-      }
-      routes.push_back(route);
+      std::optional<runtime::Route> route = ResolveRoute(models_, app, connection.from, app, connection.to, diagnostics_);
+      if (!route) return false;
+      routes.push_back(*route);
     }
     return true;
   }
@@ -295,6 +294,20 @@ class Linker {
 };
 
 }  // namespace
+
+std::optional<runtime::Route> ResolveRoute(std::span<const ir::ResolvedModel> models, CompiledApplication from,
+                                           const ir::SignalEnd& from_end, CompiledApplication to,
+                                           const ir::SignalEnd& to_end, DiagnosticEngine& diagnostics) {
+  runtime::Route route;
+  route.from_component = from_end.component;
+  route.to_component = to_end.component;
+  runtime::ResultColumn::Source destination{};
+  if (!ResolveSignalEnd(models, from, from_end, route.source, route.from_index, diagnostics) ||
+      !ResolveSignalEnd(models, to, to_end, destination, route.input, diagnostics)) {
+    return std::nullopt;
+  }
+  return route;
+}
 
 std::vector<Settable> FindSettable(const runtime::CompiledModel& model, const std::string& name) {
   const std::string element_prefix = name + "[";

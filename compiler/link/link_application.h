@@ -39,6 +39,19 @@ struct RunPlan {
   std::string adaptive_off_hint;
 };
 
+// An application and its compiled models, one per component.
+struct CompiledApplication {
+  const ir::Application& application;
+  std::span<const ComponentCode> code;
+};
+
+// A connection from `from_end` in `from` to `to_end` in `to` (one
+// application, or two of a system) as a runtime route; a diagnostic when a
+// compiled model lacks an end.
+std::optional<runtime::Route> ResolveRoute(std::span<const ir::ResolvedModel> models, CompiledApplication from,
+                                           const ir::SignalEnd& from_end, CompiledApplication to,
+                                           const ir::SignalEnd& to_end, DiagnosticEngine& diagnostics);
+
 // `code` holds one entry per component of `target`; `models` are the program's.
 std::optional<RunPlan> LinkApplication(const RunTarget& target, std::span<const ir::ResolvedModel> models,
                                        std::span<const ComponentCode> code, const RunOverrides& request,

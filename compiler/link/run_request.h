@@ -15,6 +15,9 @@ struct RunOverrides {
   std::string file;   // as the caller named it, for messages
   std::string model;  // a model to run in the default application
   std::string app;    // the application to run; with `model`, neither: the file's only one
+  std::string system;  // the system to run; with `app` and `model`, none: the file's only system, if any
+  // In a system: the member this request links, which prefixes the names in its messages.
+  std::string member;
   std::string solver;  // an algorithm that replaces the application's of its kind; empty: none
   std::optional<ir::SolverType> solver_type;  // replaces every component's
   // "NAME=VALUE" as written (`true`/`false` for 1/0), checked when linking, in order.

@@ -1,5 +1,7 @@
 #include "compiler/link/run_target.h"
 
+#include <algorithm>
+
 #include "compiler/link/algorithm_choice.h"
 #include "compiler/link/quoting.h"
 #include "compiler/sema/suggest.h"
@@ -49,6 +51,54 @@ std::optional<RunTarget> FindTarget(const ir::Program& program, const RunOverrid
   return std::nullopt;
 }
 
+// The request's SolverType for every component, and Auto resolved.
+std::optional<RunTarget> Prepared(std::optional<RunTarget> target, const ir::Program& program,
+                                  const RunOverrides& request, DiagnosticEngine& diagnostics) {
+  if (!target) return target;
+  if (request.solver_type) {
+    for (ir::Component& component : target->application.components) {
+      component.solver_type = *request.solver_type;
+      component.solver_type_span = {};
+    }
+  }
+  ResolveAutoSolverType(request, target->single_model, program.models, target->application.components, diagnostics);
+  return target;
+}
+
+const ir::System* FindSystem(const ir::Program& program, const std::string& name) {
+  for (const ir::System& system : program.systems) {
+    if (system.name == name) return &system;
+  }
+  return nullptr;
+}
+
+bool HasApplication(const ir::Program& program, const std::string& name) {
+  return std::any_of(program.applications.begin(), program.applications.end(),
+                     [&](const ir::Application& app) { return app.name == name; });
+}
+
+bool HasModel(const ir::Program& program, const std::string& name) {
+  return std::any_of(program.models.begin(), program.models.end(),
+                     [&](const ir::ResolvedModel& model) { return model.name == name; });
+}
+
+const ir::System* ChooseSystem(const ir::Program& program, const RunOverrides& request, DiagnosticEngine& diagnostics) {
+  if (const ir::System* system = FindSystem(program, request.system)) return system;
+  if (HasApplication(program, request.system)) {
+    diagnostics.Emit(SourceSpan{}, DiagnosticId::TargetNamedAsSystem, request.system, "an application", "--app",
+                     request.system);
+  } else if (HasModel(program, request.system)) {
+    diagnostics.Emit(SourceSpan{}, DiagnosticId::TargetNamedAsSystem, request.system, "a model", "--model",
+                     request.system);
+  } else {
+    std::vector<std::string> all;
+    for (const ir::System& system : program.systems) all.push_back(system.name);
+    diagnostics.Emit(SourceSpan{}, DiagnosticId::NoSuchSystem, request.system, request.file,
+                     sema::SuggestionSuffix(request.system, all) + (all.empty() ? "" : " (systems: " + JoinQuoted(all) + ")"));
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 std::optional<RunTarget> ChooseRunTarget(const ir::Program& program, const RunOverrides& request,
@@ -73,17 +123,45 @@ std::optional<RunTarget> ChooseRunTarget(const ir::Program& program, const RunOv
       return std::nullopt;
     }
   }
-  std::optional<RunTarget> target = FindTarget(program, request, app_name, model_name, diagnostics);
-  if (target && request.solver_type) {
-    for (ir::Component& component : target->application.components) {
-      component.solver_type = *request.solver_type;
-      component.solver_type_span = {};
+  return Prepared(FindTarget(program, request, app_name, model_name, diagnostics), program, request, diagnostics);
+}
+
+std::optional<RunChoice> ChooseRun(const ir::Program& program, const RunOverrides& request,
+                                   DiagnosticEngine& diagnostics) {
+  if (!request.system.empty()) {
+    const ir::System* system = ChooseSystem(program, request, diagnostics);
+    if (system == nullptr) return std::nullopt;
+    return RunChoice{system, std::nullopt};
+  }
+  for (const std::string* named : {&request.app, &request.model}) {
+    const bool as_app = named == &request.app;
+    if (named->empty() || FindSystem(program, *named) == nullptr) continue;
+    if (as_app ? HasApplication(program, *named) : HasModel(program, *named)) continue;
+    diagnostics.Emit(SourceSpan{}, DiagnosticId::SystemNamedAsTarget, *named, as_app ? "an application" : "a model",
+                     *named);
+    return std::nullopt;
+  }
+  if (request.app.empty() && request.model.empty()) {
+    std::vector<const ir::System*> systems;
+    for (const ir::System& system : program.systems) {
+      if (system.in_main_file) systems.push_back(&system);
+    }
+    if (systems.size() == 1) return RunChoice{systems.front(), std::nullopt};
+    if (systems.size() > 1) {
+      std::vector<std::string> names;
+      for (const ir::System* system : systems) names.push_back(system->name);
+      diagnostics.Emit(SourceSpan{}, DiagnosticId::SeveralSystemsToRun, request.file, "systems " + JoinQuoted(names));
+      return std::nullopt;
     }
   }
-  if (target) {
-    ResolveAutoSolverType(request, target->single_model, program.models, target->application.components, diagnostics);
-  }
-  return target;
+  std::optional<RunTarget> target = ChooseRunTarget(program, request, diagnostics);
+  if (!target) return std::nullopt;
+  return RunChoice{nullptr, std::move(target)};
+}
+
+std::optional<RunTarget> MemberTarget(const ir::Program& program, const ir::SystemMember& member,
+                                      const RunOverrides& request, DiagnosticEngine& diagnostics) {
+  return Prepared(RunTarget{program.applications.at(member.application), false}, program, request, diagnostics);
 }
 
 }  // namespace cdpm::link

@@ -1,0 +1,228 @@
+#include "compiler/driver/run_system.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "compiler/driver/command.h"
+#include "compiler/driver/console.h"
+#include "compiler/link/link_system.h"
+#include "runtime/output/csv_writer.h"
+#include "runtime/output/plot_writer.h"
+#include "runtime/output/progress_bar.h"
+#include "runtime/system/system_runner.h"
+#include "runtime/system/transport.h"
+
+namespace cdpm::driver {
+namespace {
+
+std::optional<int> EnvironmentNumber(const char* name) {
+  const char* text = std::getenv(name);
+  if (text == nullptr || *text == '\0') return std::nullopt;
+  char* end = nullptr;
+  const long value = std::strtol(text, &end, 10);
+  if (*end != '\0' || value < 0) return std::nullopt;
+  return static_cast<int>(value);
+}
+
+// The transport of this run: MPI when mpirun started cdpm, else within this
+// process; none after reporting why not.
+std::unique_ptr<runtime::Transport> ChooseTransport(const Launch& launch) {
+  if (!launch.mpirun) return runtime::MakeInProcessTransport();
+  Report(DiagnosticId::BuiltWithoutMpi);
+  return nullptr;
+}
+
+// "application 'plant', component 'motor'": who ended the run.
+std::string Culprit(const runtime::SystemOutcome& result) {
+  std::string text = "application '" + result.application + "'";
+  if (!result.component.empty()) text += ", component '" + result.component + "'";
+  return text;
+}
+
+// The exit code, and on rank 0 the messages and statistics.
+int ReportSystemOutcome(const runtime::SystemOutcome& result, const runtime::SystemRunner& runner,
+                        const RunOptions& options, const Launch& launch, const std::vector<double>& cycle_periods) {
+  const runtime::RunOutcome& outcome = result.outcome;
+  const bool speaks = launch.rank == 0;
+  if (speaks) {
+    const std::vector<runtime::ApplicationStatistics>& statistics = runner.statistics();
+    for (std::size_t i = 0; i < statistics.size(); ++i) {
+      const runtime::ApplicationStatistics& application = statistics[i];
+      if (options.stats) {
+        std::cerr << "application '" << application.name << "' (rank " << application.rank << "):\n"
+                  << runtime::FormatStatistics(application.statistics);
+      }
+      if (application.statistics.realtime && application.statistics.not_realtime_cycles > 0) {
+        Report(DiagnosticId::ApplicationNotRealTime, application.name, application.statistics.not_realtime_cycles,
+               application.statistics.cycles, cycle_periods.at(i));
+      }
+    }
+  }
+  switch (outcome.end) {
+    case runtime::RunEnd::Completed:
+      if (speaks && outcome.terminated) {
+        Report(DiagnosticId::RunTerminated, Culprit(result) + ": " + runtime::TerminationText(*outcome.terminated));
+      }
+      return kExitSuccess;
+    case runtime::RunEnd::SolverFailed:
+      if (speaks) {
+        Report(DiagnosticId::SolverFailed, Culprit(result) + ": " + runtime::FailureMessage(outcome.failure));
+        if (!outcome.failure.remedy.empty()) Report(DiagnosticId::SolverFailureRemedy, outcome.failure.remedy);
+      }
+      return kExitSolverFailed;
+    case runtime::RunEnd::Interrupted:
+    {
+      const int signal = outcome.signal > 0 ? outcome.signal : SIGINT;
+      if (!launch.mpirun) {
+        if (speaks) Report(DiagnosticId::RunInterrupted, sigabbrev_np(signal), outcome.time_reached);
+        return kExitSignalBase + signal;
+      }
+      // Over ranks a signal fails the applications of the rank it reached.
+      if (speaks) {
+        Report(DiagnosticId::SolverFailed, fmt::format("{}: interrupted by SIG{} at t = {:.10g}", Culprit(result),
+                                                       sigabbrev_np(signal), outcome.time_reached));
+      }
+      return kExitSolverFailed;
+    }
+    case runtime::RunEnd::OutputFailed:
+      if (speaks) Report(DiagnosticId::OutputRefused, outcome.output_error);
+      return kExitUsage;
+  }
+  return kExitUsage;
+}
+
+// The results files of a system, opened on rank 0; the CSV writers observe the runner.
+class SystemOutputs {
+ public:
+  // False after reporting a refusal.
+  bool Open(const RunOptions& options, const ir::System& system, runtime::SystemRunner& runner) {
+    if (!options.split_results) {
+      runtime::OutputSink& sink = sinks_.emplace_back(std::make_unique<runtime::OutputSink>()).operator*();
+      if (!options.output.empty() && !Refused(sink.Open(options.output))) return false;
+      runner.AddObserver(*writers_.emplace_back(std::make_unique<runtime::CsvWriter>(sink)));
+    } else {
+      for (std::size_t i = 0; i < system.members.size(); ++i) {
+        runtime::OutputSink& sink = *sinks_.emplace_back(std::make_unique<runtime::OutputSink>());
+        if (!Refused(sink.Open(SplitResultsPath(options.output, system.members[i].name)))) return false;
+        runner.AddApplicationObserver(i, *writers_.emplace_back(std::make_unique<runtime::CsvWriter>(sink)));
+      }
+    }
+    return true;
+  }
+
+ private:
+  static bool Refused(const runtime::MaybeRefusal& refusal) {
+    if (refusal) ReportRefusal(*refusal);
+    return !refusal;
+  }
+
+  std::vector<std::unique_ptr<runtime::OutputSink>> sinks_;
+  std::vector<std::unique_ptr<runtime::CsvWriter>> writers_;
+};
+
+// What can be checked before linking: the options a system does not take.
+bool CheckSystemOptions(const RunOptions& options, const ir::System& system, DiagnosticEngine& diagnostics) {
+  if (options.event_rows) {
+    Report(DiagnosticId::EventRowsInSystem);
+    return false;
+  }
+  if (options.split_results && !options.plot.empty()) {
+    Report(DiagnosticId::PlotWithSplitResults);
+    return false;
+  }
+  if (!options.split_results) return true;
+  std::vector<std::pair<std::string, std::string>> outputs;
+  for (const ir::SystemMember& member : system.members) {
+    const std::string path = SplitResultsPath(options.output, member.name);
+    if (runtime::MaybeRefusal refusal = runtime::OutputSink::CheckWritable(path)) {
+      ReportRefusal(*refusal);
+      return false;
+    }
+    outputs.emplace_back("-o", path);
+  }
+  return CheckOutputsAreNotInputs(outputs, diagnostics);
+}
+
+}  // namespace
+
+Launch DetectLaunch() {
+  Launch launch;
+  for (const auto& [size_name, rank_name] : {std::pair{"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK"},
+                                             std::pair{"PMIX_SIZE", "PMIX_RANK"}, std::pair{"PMI_SIZE", "PMI_RANK"}}) {
+    const std::optional<int> size = EnvironmentNumber(size_name);
+    const std::optional<int> rank = EnvironmentNumber(rank_name);
+    if (!size && !rank) continue;
+    launch.mpirun = true;
+    launch.size = size.value_or(launch.size);
+    launch.rank = rank.value_or(launch.rank);
+    if (size) break;
+  }
+  return launch;
+}
+
+std::string SplitResultsPath(const std::string& output, const std::string& member) {
+  const std::filesystem::path path(output);
+  std::filesystem::path named = path;
+  named.replace_filename(path.stem().string() + "." + member + path.extension().string());
+  return named.string();
+}
+
+int RunSystem(const RunOptions& options, const Launch& launch, const ir::Program& program, const ir::System& system,
+              const link::RunOverrides& request, DiagnosticEngine& diagnostics, DiagnosticPrinter& printer) {
+  if (!CheckSystemOptions(options, system, diagnostics)) return printer.FailureCode();
+  std::optional<link::SystemPlan> plan = link::LinkSystem(program, system, request, options.split_results, diagnostics);
+  if (!plan) return printer.FailureCode();
+  printer.Flush();
+  const std::unique_ptr<runtime::Transport> transport = ChooseTransport(launch);
+  if (!transport) return kExitUsage;
+  // Installed before the runner is set up, which takes the handlers'
+  // descriptor, and before the results files are made.
+  const SignalHandlers handlers;
+  plan->settings.threads = static_cast<unsigned>(options.threads.value_or(0));
+  plan->settings.interrupt_flag = &g_interrupted;
+  plan->settings.interrupt_fd = InterruptDescriptor();
+  std::vector<double> cycle_periods;
+  for (const runtime::SystemApplicationSetup& application : plan->applications) {
+    cycle_periods.push_back(1.0 / application.settings.timing.fs);
+  }
+  runtime::SystemRunner runner(*transport);
+  if (runtime::MaybeRefusal refusal =
+          runner.Setup(plan->settings, std::move(plan->applications), std::move(plan->routes))) {
+    if (launch.rank == 0) ReportRefusal(*refusal);
+    return kExitUsage;
+  }
+  SystemOutputs outputs;
+  std::optional<runtime::ProgressBar> progress;
+  std::optional<runtime::PlotWriter> plot;
+  if (transport->rank() == 0) {
+    if (!outputs.Open(options, system, runner)) return kExitUsage;
+    if (runtime::ProgressBar::Wanted()) {
+      if (options.split_results) {
+        runner.AddApplicationObserver(0, progress.emplace());
+      } else {
+        runner.AddObserver(progress.emplace());
+      }
+    }
+    if (!options.plot.empty()) {
+      const std::optional<std::vector<std::size_t>> columns = PlotColumns(options.plot_vars, runner.layout());
+      if (!columns) return kExitUsage;
+      runner.AddObserver(plot.emplace(options.plot, *columns));
+    }
+  }
+  const runtime::SystemOutcome outcome = runner.Run();
+  const int code = ReportSystemOutcome(outcome, runner, options, launch, cycle_periods);
+  if (plot && !plot->error().empty()) {
+    Report(DiagnosticId::OutputRefused, plot->error());
+    return code == kExitSuccess ? kExitUsage : code;
+  }
+  return code;
+}
+
+}  // namespace cdpm::driver
