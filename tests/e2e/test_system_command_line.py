@@ -1,0 +1,88 @@
+"""The command line of a system run (COMMON rules, docs/systems.md): the
+default choice, --system against --app and --model, the options that belong
+to each application, --param MEMBER.COMPONENT.NAME, --split-results names,
+--threads. Every refusal is a usage error (exit 2) naming what to do."""
+import os
+import tempfile
+
+from e2e_support import Test, Results
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SAMPLE_HOLD = os.path.join(HERE, "..", "..", "examples", "systems", "sample_hold.cdpm")
+
+TWO_SYSTEMS = """
+model Lag { input u = 0; state y = 0; equations { y.ddt = u - y; } }
+model Source { output v; equations { v = 1; } }
+application Plant { TimeStep = 0.01; fs = 100; component lag : Lag { } }
+application Drive { TimeStep = 0.01; fs = 100; component src : Source { } }
+system First { fs = 10; StopTime = 1; application plant : Plant; application drive : Drive;
+  connect drive.src.v -> plant.lag.u; }
+system Second { fs = 50; StopTime = 1; application plant : Plant; application drive : Drive;
+  connect drive.src.v -> plant.lag.u; }
+"""
+
+test = Test()
+directory = tempfile.mkdtemp(prefix="cdpm-e2e-systems-")
+two = os.path.join(directory, "two.cdpm")
+with open(two, "w") as stream:
+    stream.write(TWO_SYSTEMS)
+
+
+def usage(what, *arguments, says):
+    run = test.run("run", *arguments)
+    if test.check_code(run, 2, what):
+        for text in says:
+            test.check(text in run.stderr, f"{what}: {text!r} in {run.stderr!r}")
+    return run
+
+
+# The only system of the main file runs by default.
+run = test.run("run", SAMPLE_HOLD, "--stop", "0.1")
+if test.check_code(run, 0, "the only system runs by default"):
+    results = Results(run.stdout)
+    test.check(results.names == ["time", "plant.plant.x", "plant.plant.u", "ctrl.feedback.x", "ctrl.feedback.u"]
+               or results.names[:2] == ["time", "plant.plant.x"], f"combined columns: {results.names}")
+    test.check(len(results.rows) == 11, f"a row every 1/fs = 10 ms to 0.1 s: {len(results.rows)} rows")
+
+usage("several systems", two, says=["several systems", "--system NAME", "'First'", "'Second'"])
+run = test.run("run", two, "--system", "Second")
+if test.check_code(run, 0, "--system Second"):
+    test.check(len(Results(run.stdout).rows) == 51, "Second: rows every 1/50 s")
+usage("an unknown system", two, "--system", "Secnd", says=["no system 'Secnd'", "did you mean 'Second'"])
+usage("an application given to --system", two, "--system", "Plant", says=["'Plant' is an application", "--app Plant"])
+usage("a model given to --system", two, "--system", "Lag", says=["'Lag' is a model", "--model Lag"])
+usage("a system given to --app", two, "--app", "First", says=["'First' is a system", "--system First"])
+usage("a system given to --model", two, "--model", "First", says=["'First' is a system", "--system First"])
+# An application of a system file still runs on its own.
+test.check_code(test.run("run", two, "--app", "Plant", "--stop", "0.1"), 0, "--app Plant in a system file")
+
+usage("--step with a system", SAMPLE_HOLD, "--step", "1e-4", says=["--step", "TimeStep", "'Plant'", "'Controller'"])
+usage("--adaptive with a system", SAMPLE_HOLD, "--adaptive", says=["--adaptive", "AdaptiveTimeStep"])
+usage("--event-rows with a system", SAMPLE_HOLD, "--event-rows", says=["--event-rows", "system"])
+usage("--split-results without -o", SAMPLE_HOLD, "--split-results", says=["--split-results needs -o FILE"])
+usage("--threads 0", SAMPLE_HOLD, "--threads", "0", says=["--threads must be", "not 0"])
+usage("--threads with an application", two, "--app", "Plant", "--threads", "2",
+      says=["--threads applies to a system", "application 'Plant'"])
+usage("--param without a member", SAMPLE_HOLD, "--param", "plnt.plant.a=2",
+      says=["APPLICATION.COMPONENT.NAME", "'plant'", "did you mean 'plant'"])
+usage("--param of an unknown name in a member", SAMPLE_HOLD, "--param", "plant.plant.b=2",
+      says=["'plant.plant.b'"])
+usage("--fs that does not divide the applications' cycles", SAMPLE_HOLD, "--fs", "300", says=["300"])
+
+# --param MEMBER.COMPONENT.NAME reaches the member: k = 0 leaves x' = -x.
+run = test.run("run", SAMPLE_HOLD, "--param", "ctrl.feedback.k=0", "--stop", "1")
+if test.check_code(run, 0, "--param ctrl.feedback.k=0"):
+    results = Results(run.stdout)
+    test.check_close(results.column("plant.plant.x")[-1], 0.36787944117144233, 1e-10, "k = 0: x(1) = e^-1")
+# --stop and --fs are the system's.
+run = test.run("run", SAMPLE_HOLD, "--fs", "200", "--stop", "0.5")
+if test.check_code(run, 0, "--fs 200 --stop 0.5"):
+    test.check(len(Results(run.stdout).rows) == 101, "a row every 5 ms to 0.5 s")
+
+# --split-results names: the member before the extension, or at the end without one.
+for output, expected in (("lab.csv", ["lab.ctrl.csv", "lab.plant.csv"]), ("lab", ["lab.ctrl", "lab.plant"])):
+    folder = tempfile.mkdtemp(prefix="cdpm-e2e-split-")
+    run = test.run("run", SAMPLE_HOLD, "--stop", "0.1", "--split-results", "-o", os.path.join(folder, output))
+    if test.check_code(run, 0, f"--split-results -o {output}"):
+        test.check(sorted(os.listdir(folder)) == expected, f"-o {output}: {sorted(os.listdir(folder))}")
+test.finish()
