@@ -16,6 +16,7 @@
 #include "runtime/output/csv_writer.h"
 #include "runtime/output/plot_writer.h"
 #include "runtime/output/progress_bar.h"
+#include "runtime/system/mpi_transport.h"
 #include "runtime/system/system_runner.h"
 #include "runtime/system/transport.h"
 
@@ -31,12 +32,17 @@ std::optional<int> EnvironmentNumber(const char* name) {
   return static_cast<int>(value);
 }
 
-// The transport of this run: MPI when mpirun started cdpm, else within this
-// process; none after reporting why not.
-std::unique_ptr<runtime::Transport> ChooseTransport(const Launch& launch) {
+// The transport of this run: MPI when mpirun started cdpm (`session` then
+// keeps MPI up while the transport is used), else within this process; none
+// after reporting why not.
+std::unique_ptr<runtime::Transport> ChooseTransport(const Launch& launch,
+                                                    std::unique_ptr<runtime::MpiSession>& session) {
   if (!launch.mpirun) return runtime::MakeInProcessTransport();
-  Report(DiagnosticId::BuiltWithoutMpi);
-  return nullptr;
+  std::string error;
+  session = runtime::MpiSession::Start(error);
+  std::unique_ptr<runtime::Transport> transport = session ? session->MakeTransport(error) : nullptr;
+  if (!transport && launch.rank == 0) Report(DiagnosticId::MpiRefused, error);
+  return transport;
 }
 
 // "application 'plant', component 'motor'": who ended the run.
@@ -154,15 +160,19 @@ bool CheckSystemOptions(const RunOptions& options, const ir::System& system, Dia
 
 Launch DetectLaunch() {
   Launch launch;
-  for (const auto& [size_name, rank_name] : {std::pair{"OMPI_COMM_WORLD_SIZE", "OMPI_COMM_WORLD_RANK"},
-                                             std::pair{"PMIX_SIZE", "PMIX_RANK"}, std::pair{"PMI_SIZE", "PMI_RANK"}}) {
-    const std::optional<int> size = EnvironmentNumber(size_name);
-    const std::optional<int> rank = EnvironmentNumber(rank_name);
-    if (!size && !rank) continue;
-    launch.mpirun = true;
-    launch.size = size.value_or(launch.size);
-    launch.rank = rank.value_or(launch.rank);
-    if (size) break;
+  launch.mpirun = runtime::LaunchedByMpirun();
+  if (!launch.mpirun) return launch;
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}) {
+    if (const std::optional<int> rank = EnvironmentNumber(name)) {
+      launch.rank = *rank;
+      break;
+    }
+  }
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
+    if (const std::optional<int> size = EnvironmentNumber(name)) {
+      launch.size = *size;
+      break;
+    }
   }
   return launch;
 }
@@ -180,7 +190,8 @@ int RunSystem(const RunOptions& options, const Launch& launch, const ir::Program
   std::optional<link::SystemPlan> plan = link::LinkSystem(program, system, request, options.split_results, diagnostics);
   if (!plan) return printer.FailureCode();
   printer.Flush();
-  const std::unique_ptr<runtime::Transport> transport = ChooseTransport(launch);
+  std::unique_ptr<runtime::MpiSession> session;  // destroyed after the transport and the runner
+  const std::unique_ptr<runtime::Transport> transport = ChooseTransport(launch, session);
   if (!transport) return kExitUsage;
   // Installed before the runner is set up, which takes the handlers'
   // descriptor, and before the results files are made.
@@ -201,8 +212,14 @@ int RunSystem(const RunOptions& options, const Launch& launch, const ir::Program
   SystemOutputs outputs;
   std::optional<runtime::ProgressBar> progress;
   std::optional<runtime::PlotWriter> plot;
+  // Rank 0 alone opens the results; when it cannot, the others are already
+  // waiting in the run's first collective and must be ended with it.
+  const auto give_up = [&session]() {
+    if (session) session->AbortAllRanks(kExitUsage);
+    return kExitUsage;
+  };
   if (transport->rank() == 0) {
-    if (!outputs.Open(options, system, runner)) return kExitUsage;
+    if (!outputs.Open(options, system, runner)) return give_up();
     if (runtime::ProgressBar::Wanted()) {
       if (options.split_results) {
         runner.AddApplicationObserver(0, progress.emplace());
@@ -212,7 +229,7 @@ int RunSystem(const RunOptions& options, const Launch& launch, const ir::Program
     }
     if (!options.plot.empty()) {
       const std::optional<std::vector<std::size_t>> columns = PlotColumns(options.plot_vars, runner.layout());
-      if (!columns) return kExitUsage;
+      if (!columns) return give_up();
       runner.AddObserver(plot.emplace(options.plot, *columns));
     }
   }

@@ -11,6 +11,7 @@ add_library(cdpm_link
   refusal_diagnostic.cpp
   run_target.cpp)
 target_link_libraries(cdpm_link PUBLIC cdpm_options cdpm_ir cdpm_diagnostics cdpm_refusal cdpm_analysis cdpm_manager cdpm_output
+                                cdpm_system
                                 PRIVATE cdpm_sema cdpm_jit cdpm_integrators)
 # What a program outside the tree links to use include/cdpm/cdpm.h.
 add_library(cdpm::cdpm ALIAS cdpm_link)
