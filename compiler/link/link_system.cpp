@@ -1,5 +1,6 @@
 #include "compiler/link/link_system.h"
 
+#include <algorithm>
 #include <map>
 
 #include "compiler/link/algorithm_choice.h"
@@ -68,8 +69,34 @@ std::optional<std::vector<std::vector<std::string>>> ParamsByMember(const ir::Sy
 // One application's target and compiled models, shared by its members.
 struct CompiledTarget {
   RunTarget target;
+  Algorithms algorithms;
   std::vector<ComponentCode> code;
+
+  // Whether an algorithm its components use takes the property.
+  bool Accepts(runtime::PropertyId id) const {
+    return std::any_of(code.begin(), code.end(),
+                       [&](const ComponentCode& entry) { return algorithms.For(entry.model->dae).info->Accepts(id); });
+  }
 };
+
+// An integrator property (--set, --rtol, --atol) goes to every application
+// whose algorithms take it, as it goes to every algorithm of an application
+// that takes it; one that none takes stays with every application, whose
+// linking then says so.
+void KeepAcceptedProperties(const RunOverrides& request, const std::vector<const CompiledTarget*>& members,
+                            std::size_t member, RunOverrides& member_request) {
+  const auto accepted = [&](runtime::PropertyId id) {
+    const bool by_any = std::any_of(members.begin(), members.end(), [&](const CompiledTarget* m) { return m->Accepts(id); });
+    return !by_any || members[member]->Accepts(id);
+  };
+  member_request.properties.clear();
+  for (const std::string& text : request.properties) {
+    const std::optional<runtime::PropertyId> id = runtime::FindProperty(text.substr(0, text.find('=')));
+    if (!id || accepted(*id)) member_request.properties.push_back(text);
+  }
+  if (request.rtol && !accepted(runtime::PropertyId::RelativeTolerance)) member_request.rtol.reset();
+  if (request.atol && !accepted(runtime::PropertyId::AbsoluteTolerance)) member_request.atol.reset();
+}
 
 }  // namespace
 
@@ -98,9 +125,11 @@ std::optional<SystemPlan> LinkSystem(const ir::Program& program, const ir::Syste
       ok = false;  // every application's errors, as CompileComponents reports every component's
       continue;
     }
-    compiled.emplace(member.application, CompiledTarget{std::move(*target), std::move(*code)});
+    compiled.emplace(member.application, CompiledTarget{std::move(*target), *algorithms, std::move(*code)});
   }
   if (!ok) return std::nullopt;
+  std::vector<const CompiledTarget*> by_member;
+  for (const ir::SystemMember& member : system.members) by_member.push_back(&compiled.at(member.application));
 
   for (std::size_t i = 0; i < system.members.size(); ++i) {
     const ir::SystemMember& member = system.members[i];
@@ -108,6 +137,7 @@ std::optional<SystemPlan> LinkSystem(const ir::Program& program, const ir::Syste
     RunOverrides member_request = request;
     member_request.member = member.name;
     member_request.params = (*params)[i];
+    KeepAcceptedProperties(request, by_member, i, member_request);
     member_request.stop = plan.settings.stop_time;
     member_request.fs.reset();
     // The combined rows need a row of every member at every system output step.

@@ -74,6 +74,10 @@ run = test.run("run", SAMPLE_HOLD, "--param", "ctrl.feedback.k=0", "--stop", "1"
 if test.check_code(run, 0, "--param ctrl.feedback.k=0"):
     results = Results(run.stdout)
     test.check_close(results.column("plant.plant.x")[-1], 0.36787944117144233, 1e-10, "k = 0: x(1) = e^-1")
+# --rtol reaches the applications whose algorithms take it (CvodeBDF), not RungeKutta4's.
+STIFF = os.path.join(HERE, "..", "..", "examples", "systems", "stiff_plant_split.cdpm")
+test.check_code(test.run("run", STIFF, "--stop", "0.05", "--rtol", "1e-9"), 0, "--rtol with CvodeBDF and RungeKutta4")
+usage("--set of a property no application's algorithm takes", SAMPLE_HOLD, "--set", "MaxOrder=3", says=["MaxOrder"])
 # --stop and --fs are the system's.
 run = test.run("run", SAMPLE_HOLD, "--fs", "200", "--stop", "0.5")
 if test.check_code(run, 0, "--fs 200 --stop 0.5"):

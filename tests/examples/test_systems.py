@@ -155,6 +155,12 @@ def check_mpi(test):
         print("skipped: no mpirun (scripts/bootstrap.sh installs openmpi-bin)")
         return
     probe = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-n", "2"]
+    # An application does not spread over ranks, with or without MPI built.
+    result = subprocess.run([*probe, test.cdpm, "run", test.path(PENDULUM_BALANCE), "--stop", "0.01"],
+                            capture_output=True, text=True, timeout=120)
+    test.expect("mpirun with an application: exit 2", result.returncode == 2, f"{result.returncode}: {result.stderr}")
+    test.expect("mpirun with an application: rank 0 alone says so",
+                result.stderr.count("only a system spreads over ranks") == 1, result.stderr)
     with tempfile.TemporaryDirectory() as directory:
         threaded = os.path.join(directory, "threads.csv")
         test.invoke("run", test.path(SAMPLE_HOLD), "-o", threaded)
