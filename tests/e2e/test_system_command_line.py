@@ -40,8 +40,10 @@ def usage(what, *arguments, says):
 run = test.run("run", SAMPLE_HOLD, "--stop", "0.1")
 if test.check_code(run, 0, "the only system runs by default"):
     results = Results(run.stdout)
-    test.check(results.names == ["time", "plant.plant.x", "plant.plant.u", "ctrl.feedback.x", "ctrl.feedback.u"]
-               or results.names[:2] == ["time", "plant.plant.x"], f"combined columns: {results.names}")
+    members = [name.split(".")[0] for name in results.names[1:]]
+    test.check(results.names[0] == "time" and members == sorted(members, key=["plant", "ctrl"].index),
+               f"combined columns prefixed by member, in declaration order: {results.names}")
+    test.check({"plant.plant.x", "ctrl.feedback.u"} <= set(results.names), f"combined columns: {results.names}")
     test.check(len(results.rows) == 11, f"a row every 1/fs = 10 ms to 0.1 s: {len(results.rows)} rows")
 
 usage("several systems", two, says=["several systems", "--system NAME", "'First'", "'Second'"])
