@@ -190,8 +190,10 @@ std::vector<std::pair<std::string, std::string>> OutputFiles(const RunOptions& o
   return outputs;
 }
 
-// --split-results and --threads with an application or model; false after reporting it.
-bool CheckNoSystemOptions(const RunOptions& options, const ir::Program& program, const link::RunTarget& target) {
+// What only a system takes: --split-results, --threads, several MPI ranks.
+// False after reporting that an application or model was given them.
+bool CheckNoSystemOptions(const RunOptions& options, const Launch& launch, const ir::Program& program,
+                          const link::RunTarget& target) {
   const char* kind = target.single_model ? "model" : "application";
   const std::string& name = target.single_model
                                 ? program.models.at(target.application.components.front().model).name
@@ -200,6 +202,10 @@ bool CheckNoSystemOptions(const RunOptions& options, const ir::Program& program,
                                       std::pair{options.threads.has_value(), "--threads"}}) {
     if (!given) continue;
     Report(DiagnosticId::OptionNeedsSystem, option, options.file, kind, name);
+    return false;
+  }
+  if (launch.size > 1) {
+    Report(DiagnosticId::OnlySystemsOverRanks, kind, name, launch.size);
     return false;
   }
   return true;
@@ -227,15 +233,8 @@ int RunCommand(const RunOptions& options) {
   }
   if (choice->system != nullptr) return RunSystem(options, launch, *program, *choice->system, request, diagnostics, printer);
   const std::optional<link::RunTarget>& target = choice->target;
-  if (!CheckNoSystemOptions(options, *program, *target)) return kExitUsage;
-  if (launch.size > 1) {
-    printer.Flush();
-    Report(DiagnosticId::OnlySystemsOverRanks, target->single_model ? "model" : "application",
-           target->single_model ? program->models.at(target->application.components.front().model).name
-                                : target->application.name,
-           launch.size);
-    return kExitUsage;
-  }
+  printer.Flush();
+  if (!CheckNoSystemOptions(options, launch, *program, *target)) return kExitUsage;
   const std::optional<link::Algorithms> algorithms = link::ChooseAlgorithms(target->application, request, diagnostics);
   if (!algorithms) return printer.FailureCode();
   const std::optional<std::vector<link::ComponentCode>> code =

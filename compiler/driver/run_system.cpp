@@ -71,6 +71,13 @@ int ReportSystemOutcome(const runtime::SystemOutcome& result, const runtime::Sys
       }
     }
   }
+  if (speaks && options.stats) {
+    const runtime::SystemStatistics& system = runner.system_statistics();
+    std::cerr << fmt::format(
+        "system: {} periods, {} exchanges, {:.6g} s exchanging ({:.3g} s per instant, the longest {:.3g} s)\n",
+        system.periods, system.exchanges, system.exchange_seconds, system.MeanExchangeSeconds(),
+        system.max_exchange_seconds);
+  }
   switch (outcome.end) {
     case runtime::RunEnd::Completed:
       if (speaks && outcome.terminated) {
@@ -186,7 +193,11 @@ std::string SplitResultsPath(const std::string& output, const std::string& membe
 
 int RunSystem(const RunOptions& options, const Launch& launch, const ir::Program& program, const ir::System& system,
               const link::RunOverrides& request, DiagnosticEngine& diagnostics, DiagnosticPrinter& printer) {
-  if (!CheckSystemOptions(options, system, diagnostics)) return printer.FailureCode();
+  printer.Flush();
+  if (!CheckSystemOptions(options, system, diagnostics)) {
+    printer.Flush();
+    return kExitUsage;
+  }
   std::optional<link::SystemPlan> plan = link::LinkSystem(program, system, request, options.split_results, diagnostics);
   if (!plan) return printer.FailureCode();
   printer.Flush();

@@ -3,7 +3,10 @@ default choice, --system against --app and --model, the options that belong
 to each application, --param MEMBER.COMPONENT.NAME, --split-results names,
 --threads. Every refusal is a usage error (exit 2) naming what to do."""
 import os
+import signal
+import subprocess
 import tempfile
+import time
 
 from e2e_support import Test, Results
 
@@ -69,7 +72,8 @@ usage("--param without a member", SAMPLE_HOLD, "--param", "plnt.plant.a=2",
       says=["APPLICATION.COMPONENT.NAME", "'plant'", "did you mean 'plant'"])
 usage("--param of an unknown name in a member", SAMPLE_HOLD, "--param", "plant.plant.b=2",
       says=["'plant.plant.b'"])
-usage("--fs that does not divide the applications' cycles", SAMPLE_HOLD, "--fs", "300", says=["300"])
+usage("--fs that does not divide the applications' cycles", SAMPLE_HOLD, "--fs", "300",
+      says=["application 'plant'", "does not divide the system's period", "200"])
 
 # --param MEMBER.COMPONENT.NAME reaches the member: k = 0 leaves x' = -x.
 run = test.run("run", SAMPLE_HOLD, "--param", "ctrl.feedback.k=0", "--stop", "1")
@@ -84,6 +88,27 @@ usage("--set of a property no application's algorithm takes", SAMPLE_HOLD, "--se
 run = test.run("run", SAMPLE_HOLD, "--fs", "200", "--stop", "0.5")
 if test.check_code(run, 0, "--fs 200 --stop 0.5"):
     test.check(len(Results(run.stdout).rows) == 101, "a row every 5 ms to 0.5 s")
+
+# --stats: each application's statistics under its name and rank, then the system's.
+run = test.run("run", SAMPLE_HOLD, "--stop", "0.1", "--stats")
+if test.check_code(run, 0, "--stats"):
+    test.check("application 'plant' (rank 0):" in run.stderr and "application 'ctrl' (rank 0):" in run.stderr,
+               f"--stats per application: {run.stderr!r}")
+    test.check("system: 10 periods, 12 exchanges" in run.stderr, f"--stats: the system's periods: {run.stderr!r}")
+
+# A signal under threads keeps an application's rule: exit 128 + N, the rows so far kept and marked.
+interrupted = os.path.join(directory, "interrupted.csv")
+process = subprocess.Popen([test.binary, "run", SAMPLE_HOLD, "--realtime", "-o", interrupted],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+time.sleep(0.5)
+process.send_signal(signal.SIGTERM)
+_, stderr = process.communicate(timeout=60)
+test.check(process.returncode == 128 + signal.SIGTERM, f"SIGTERM: exit {process.returncode}; {stderr!r}")
+test.check("interrupted by SIGTERM" in stderr, f"SIGTERM: the message: {stderr!r}")
+with open(interrupted) as stream:
+    lines = stream.read().splitlines()
+test.check(lines and lines[-1].startswith("# run interrupted at t = "), f"SIGTERM: the file is marked: {lines[-1:]}")
+test.check(len(lines) > 3, f"SIGTERM: the rows up to the signal are kept ({len(lines)} lines)")
 
 # --split-results names: the member before the extension, or at the end without one.
 for output, expected in (("lab.csv", ["lab.ctrl.csv", "lab.plant.csv"]), ("lab", ["lab.ctrl", "lab.plant"])):

@@ -4,9 +4,12 @@ sample_hold.cdpm: the plant x' = -a x + u (a = 1) and the controller
 u = -k x (k = 2) in two applications. Coupled continuously, x(t) = e^{-3t};
 split, the command is held over each system period P = 1/fs, so at every
 synchronisation instant the run is the recursion x_{n+1} = e^{-aP} x_n +
-(1 - e^{-aP})/a u_n, u_n = -k x_n (to 1e-12: RungeKutta4 at TimeStep 1e-3
-integrates a held command to about 1e-13), and the error against e^{-3t} is
-first order in P (halving P halves it). Threads and MPI ranks must not change
+(1 - e^{-aP})/a u_n (to 1e-12: RungeKutta4 at TimeStep 1e-3 integrates a held
+command to about 1e-13), and the error against e^{-3t} is first order in P
+(halving P halves it). The command u_n is the one the controller published
+at t_n (Jacobi: every value published at an instant is computed before any
+is read), computed from the x it held over (t_{n-1}, t_n]: u_n = -k x_{n-1};
+at t = 0 the values cross twice, so u_0 = -k x_0. Threads and MPI ranks must not change
 a byte of the results; a failing application ends the run with exit 3 and
 names itself, its component and its algorithm.
 """
@@ -21,7 +24,7 @@ from cdpm_harness import Fatal, Table, main
 SAMPLE_HOLD = "examples/systems/sample_hold.cdpm"
 STIFF_SPLIT = "examples/systems/stiff_plant_split.cdpm"
 STIFF_WHOLE = "examples/systems/stiff_plant_whole.cdpm"
-PENDULUM_SPLIT = "examples/systems/pendulum_split.cdpm"
+PENDULUM_SPLIT = "examples/rotary_pendulum/pendulum_system.cdpm"
 PENDULUM_BALANCE = "examples/rotary_pendulum/pendulum_balance.cdpm"
 A, K, X0 = 1.0, 2.0, 1.0
 
@@ -47,9 +50,9 @@ def recursion(fs, stop):
     period = 1.0 / fs
     decay = math.exp(-A * period)
     xs = [X0]
-    for _ in range(round(stop * fs)):
-        x = xs[-1]
-        xs.append(decay * x + (1 - decay) / A * (-K * x))
+    for n in range(round(stop * fs)):
+        u = -K * xs[max(n - 1, 0)]
+        xs.append(decay * xs[n] + (1 - decay) / A * u)
     return xs
 
 
