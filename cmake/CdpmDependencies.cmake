@@ -24,6 +24,7 @@ cdpm_require_package(fmt_FOUND libfmt-dev)
 find_package(nlohmann_json 3 CONFIG QUIET)
 cdpm_require_package(nlohmann_json_FOUND nlohmann-json3-dev)
 find_package(Threads REQUIRED)
+include(CdpmMpi)
 
 if(CDPM_BUILD_TESTS)
   find_package(GTest CONFIG QUIET)

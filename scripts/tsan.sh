@@ -5,7 +5,8 @@
 # them; any report fails the run. In this build the JIT runs LLVM's
 # ThreadSanitizer pass on the code it generates (compiler/jit/jit_session.cpp),
 # so accesses inside generated code are checked too. Prints how long the
-# build and the tests took.
+# build and the tests took. Without MPI, whose own threads and leaks are not
+# ours to check.
 # usage: scripts/tsan.sh
 set -euo pipefail
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -15,7 +16,7 @@ jobs="${CDPM_JOBS:-2}"
 started=$SECONDS
 CC=clang-14 CXX=clang++-14 cmake -S "$repo_root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
-  -DCDPM_SANITIZE_THREAD=ON -DCDPM_BUILD_TESTS=ON -DCDPM_BUILD_BENCHMARKS=OFF >/dev/null
+  -DCDPM_SANITIZE_THREAD=ON -DCDPM_WITH_MPI=OFF -DCDPM_BUILD_TESTS=ON -DCDPM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build_dir" -j "$jobs" --target threads_test
 built=$SECONDS
 

@@ -1,0 +1,1 @@
+cdpm_add_mpi_transport()
