@@ -2,9 +2,10 @@
 // checks and exits 1 when one fails, so mpirun fails. Expected values come
 // from the formulas each rank uses to make its contribution.
 //   mpi_transport_test             the checks
-//   mpi_transport_test --bench N   rank 0 prints the mean seconds of one
-//                                  AllGather of 4 doubles per rank over N calls
+//   mpi_transport_test --bench N   rank 0 prints the seconds of one AllGather
+//                                  of 4 doubles per rank, over N batches of 1000
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -107,18 +108,27 @@ void CheckRefusals(Transport& transport) {
   for (int r = 0; r < transport.size(); ++r) Expect(all[r] == r + 0.5, rank, "AllGather after refusals: values");
 }
 
-void Bench(Transport& transport, int calls) {
+// Batches of 1000 calls: the mean, and the fastest batch, which a loaded
+// machine (other processes on the cores) disturbs least.
+void Bench(Transport& transport, int batches) {
   std::vector<int> counts(transport.size(), 4);
   std::vector<double> mine(4, transport.rank());
   std::vector<double> all(4 * transport.size());
-  for (int i = 0; i < 1000; ++i) transport.AllGather(mine, counts, all);  // warm up
-  auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < calls; ++i)
-    if (!transport.AllGather(mine, counts, all)) Expect(false, transport.rank(), transport.error());
-  std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
+  const int calls = 1000;
+  for (int i = 0; i < calls; ++i) transport.AllGather(mine, counts, all);  // warm up
+  double total = 0;
+  double fastest = 1e300;
+  for (int batch = 0; batch < batches; ++batch) {
+    auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < calls; ++i)
+      if (!transport.AllGather(mine, counts, all)) Expect(false, transport.rank(), transport.error());
+    std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
+    total += seconds.count();
+    fastest = std::min(fastest, seconds.count());
+  }
   if (transport.rank() == 0)
-    std::printf("AllGather of 4 doubles per rank, %d ranks: %.3g s per call (mean of %d)\n", transport.size(),
-                seconds.count() / calls, calls);
+    std::printf("AllGather of 4 doubles per rank, %d ranks: %.3g s per call (mean of %d), %.3g s in the fastest "
+                "batch of %d\n", transport.size(), total / (batches * calls), batches * calls, fastest / calls, calls);
 }
 
 }  // namespace
