@@ -20,6 +20,8 @@ using cdpm::runtime::Transport;
 
 int failures = 0;
 
+// Call the transport before Expect, never inside its arguments: their order
+// is unspecified, so `what` could read error() from before the call.
 void Expect(bool condition, int rank, const std::string& what) {
   if (condition) return;
   std::fprintf(stderr, "rank %d: FAIL: %s\n", rank, what.c_str());
@@ -42,13 +44,15 @@ void CheckAllGatherWithDifferentCounts(Transport& transport) {
     for (int r = 0; r < transport.size(); ++r)
       for (int i = 0; i < CountOf(r); ++i) expected.push_back(ValueOf(r, i, round));
     std::vector<double> all(expected.size(), -1.0);
-    Expect(transport.AllGather(mine, counts, all), rank, "AllGather with different counts: " + transport.error());
+    bool gathered = transport.AllGather(mine, counts, all);
+    Expect(gathered, rank, "AllGather with different counts: " + transport.error());
     Expect(all == expected, rank, "AllGather with different counts: values out of rank order in round " +
                                       std::to_string(round));
   }
   std::vector<int> zeros(transport.size(), 0);
   std::vector<double> none;
-  Expect(transport.AllGather(none, zeros, none), rank, "AllGather of nothing: " + transport.error());
+  bool gathered = transport.AllGather(none, zeros, none);
+  Expect(gathered, rank, "AllGather of nothing: " + transport.error());
 }
 
 std::string BytesOf(int rank) {
@@ -65,8 +69,8 @@ void CheckGatherBytes(Transport& transport, bool everyone_empty) {
   const int rank = transport.rank();
   const std::string label = everyone_empty ? "GatherBytes of nothing" : "GatherBytes";
   std::vector<std::string> per_rank{"left over"};
-  Expect(transport.GatherBytes(everyone_empty ? std::string() : BytesOf(rank), per_rank), rank,
-         label + ": " + transport.error());
+  bool gathered = transport.GatherBytes(everyone_empty ? std::string() : BytesOf(rank), per_rank);
+  Expect(gathered, rank, label + ": " + transport.error());
   if (rank != 0) {
     Expect(per_rank.empty(), rank, label + ": a rank other than 0 received something");
     return;
@@ -104,7 +108,8 @@ void CheckRefusals(Transport& transport) {
   Expect(Contains(transport.error(), "negative count -1"), rank, "negative count: " + transport.error());
 
   mine[0] = rank + 0.5;
-  Expect(transport.AllGather(mine, counts, all), rank, "AllGather after refusals: " + transport.error());
+  bool gathered = transport.AllGather(mine, counts, all);
+  Expect(gathered, rank, "AllGather after refusals: " + transport.error());
   for (int r = 0; r < transport.size(); ++r) Expect(all[r] == r + 0.5, rank, "AllGather after refusals: values");
 }
 
