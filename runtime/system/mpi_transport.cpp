@@ -31,6 +31,8 @@ std::string Describe(const char* call, int code) {
 }
 
 // Owns its communicator; MPI_ERRORS_RETURN is set on it by MakeTransport.
+// AllGather's refusals are each rank's own: every rank passes the same counts
+// (transport.h), so a refusal is every rank's and none waits in MPI.
 class MpiTransport final : public Transport {
  public:
   MpiTransport(MPI_Comm communicator, int rank, int size) : communicator_(communicator), rank_(rank), size_(size) {}
@@ -47,7 +49,8 @@ class MpiTransport final : public Transport {
     if (counts.size() != static_cast<std::size_t>(size_))
       return Fail(fmt::format("AllGather: {} counts for {} ranks", counts.size(), size_));
     if (mine.size() != static_cast<std::size_t>(counts[rank_]))
-      return Fail(fmt::format("AllGather: rank {} gives {} values, its count is {}", rank_, mine.size(), counts[rank_]));
+      return Fail(
+          fmt::format("AllGather: rank {} gives {} values, its count is {}", rank_, mine.size(), counts[rank_]));
     std::vector<int> displacements;
     if (!Displacements(counts, displacements, "AllGather")) return false;
     if (all.size() != static_cast<std::size_t>(displacements.back() + counts.back()))
@@ -60,14 +63,17 @@ class MpiTransport final : public Transport {
 
   bool GatherBytes(std::string_view mine, std::vector<std::string>& per_rank) override {
     per_rank.clear();
-    if (mine.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-      return Fail(fmt::format("GatherBytes: rank {} gives {} bytes, more than MPI can send at once", rank_, mine.size()));
-    int my_size = static_cast<int>(mine.size());
-    // Every rank learns every size, so a total too large for MPI is refused
-    // by every rank alike and none is left waiting in MPI_Gatherv.
+    // Every rank learns every size, so every rank refuses alike (a part too
+    // large, sent as -1, or a total too large for MPI) and none is left
+    // waiting in MPI_Gatherv.
+    int my_size = mine.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())
+                      ? -1
+                      : static_cast<int>(mine.size());
     std::vector<int> sizes(size_);
     if (!Check("MPI_Allgather", MPI_Allgather(&my_size, 1, MPI_INT, sizes.data(), 1, MPI_INT, communicator_)))
       return false;
+    for (int r = 0; r < size_; ++r)
+      if (sizes[r] < 0) return Fail(fmt::format("GatherBytes: rank {} gives more bytes than MPI can send at once", r));
     std::vector<int> displacements;
     if (!Displacements(sizes, displacements, "GatherBytes")) return false;
     std::string bytes;
