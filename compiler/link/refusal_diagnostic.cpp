@@ -54,6 +54,20 @@ WordedRefusal WordRefusal(const runtime::Refusal& r) {
       return Word(DiagnosticId::MinTimeStepAboveMaxTimeStep, r.value, r.object, r.bound, r.bound);
     case RefusalKind::MinTimeStepAboveSyncStep:
       return Word(DiagnosticId::MinTimeStepAboveSyncStep, r.value, r.object, r.folder, r.bound, r.bound);
+    case RefusalKind::SystemHasNoApplications: return Word(DiagnosticId::SystemHasNoApplications);
+    case RefusalKind::SystemPeriodNotWholeCycles:
+      return Word(DiagnosticId::SystemPeriodNotWholeCycles, r.subject, r.value, r.bound,
+                  r.folder.empty() ? std::string() : " (" + r.folder + " Hz would)");
+    case RefusalKind::SystemOutputStepNotWholeSteps:
+      return Word(DiagnosticId::SystemOutputStepNotWholeSteps, r.value, r.subject, r.bound);
+    case RefusalKind::SystemApplicationTerminates:
+      return Word(DiagnosticId::SystemApplicationTerminates, r.subject, r.object);
+    case RefusalKind::SystemRankOutOfRange: return Word(DiagnosticId::SystemRankOutOfRange, r.subject, r.value, r.bound);
+    case RefusalKind::SystemRouteNamesNoApplication: return Word(DiagnosticId::SystemRouteNamesNoApplication);
+    case RefusalKind::SystemRouteOutOfRange: return Word(DiagnosticId::SystemRouteOutOfRange, r.subject, r.object);
+    case RefusalKind::SystemInputHasTwoSources: return Word(DiagnosticId::SystemInputHasTwoSources, r.object, r.subject);
+    case RefusalKind::SystemRefusedOnAnotherRank: return Word(DiagnosticId::SystemRefusedOnAnotherRank, r.subject, r.value);
+    case RefusalKind::SystemTransportFailed: return Word(DiagnosticId::SystemTransportFailed, r.reason);
   }
   CDPM_UNREACHABLE("a refusal kind without a diagnostic");
 }

@@ -283,6 +283,7 @@ bool SimulatorManager::StateSelectionAtStart(StartPhase phase, RunOutcome& outco
     if (phase == StartPhase::Choose) component->outputs_current = false;
     if (!status.ok()) {
       outcome.end = RunEnd::SolverFailed;
+      outcome.failed_component = component->setup.name;
       outcome.failure = status.failure();
       return false;
     }
@@ -301,6 +302,7 @@ bool SimulatorManager::InitializeIntegrators(RunOutcome& outcome) {
     }
     if (!status.ok()) {
       outcome.end = RunEnd::SolverFailed;
+      outcome.failed_component = component->setup.name;
       outcome.failure = status.failure();
       return false;
     }
@@ -333,6 +335,7 @@ bool SimulatorManager::StartEvents(RunOutcome& outcome) {
     const Status status = component->events->Start(0.0);
     if (!status.ok()) {
       outcome.end = RunEnd::SolverFailed;
+      outcome.failed_component = component->setup.name;
       outcome.failure = status.failure();
       return false;
     }
@@ -359,6 +362,7 @@ bool SimulatorManager::Step(std::size_t i, double from, double to, bool early, A
   if (!status.ok()) {
     ++component.statistics.failures;
     outcome.end = RunEnd::SolverFailed;
+    outcome.failed_component = component.setup.name;
     outcome.failure = status.failure();
     return false;
   }
@@ -387,6 +391,7 @@ bool SimulatorManager::AdvanceToEvent(std::size_t i, double from, double to, boo
     pending.crossed = std::move(report.crossed);
   } else if (Status status = events.Missed(reached, pending.crossed); !status.ok()) {
     outcome.end = RunEnd::SolverFailed;
+    outcome.failed_component = components_[i]->setup.name;
     outcome.failure = status.failure();
     return false;
   }
@@ -411,6 +416,7 @@ bool SimulatorManager::HandleEvent(std::size_t i, double t, const PendingEvent& 
   }
   if (!status.ok()) {
     outcome.end = RunEnd::SolverFailed;
+    outcome.failed_component = component.setup.name;
     outcome.failure = status.failure();
     return false;
   }
@@ -531,6 +537,7 @@ bool SimulatorManager::ReviewStateSelection(double t, RunOutcome& outcome) {
       const int status = instance.UpdateOutputs(t);
       if (status != kModelOk) {
         outcome.end = RunEnd::SolverFailed;
+        outcome.failed_component = component->setup.name;
         outcome.failure = {component->info->name, t, std::string("evaluating the outputs: ") + ModelStatusText(status), ""};
         return false;
       }
@@ -549,6 +556,7 @@ bool SimulatorManager::ReviewStateSelection(double t, RunOutcome& outcome) {
     }
     if (!status.ok()) {
       outcome.end = RunEnd::SolverFailed;
+      outcome.failed_component = component->setup.name;
       outcome.failure = status.failure();
       return false;
     }
@@ -563,6 +571,7 @@ bool SimulatorManager::UpdateOutputs(double t, bool for_row, RunOutcome& outcome
     const int status = component->instance->UpdateOutputs(t);
     if (status != kModelOk) {
       outcome.end = RunEnd::SolverFailed;
+      outcome.failed_component = component->setup.name;
       // A failed loop is described as the integrators describe it; other statuses keep the short text.
       const bool loop = component->instance->loop_failure().has_value();
       outcome.failure = {component->info->name, t,
@@ -591,6 +600,7 @@ bool SimulatorManager::Record(double t, RunOutcome& outcome) {
   for (std::size_t i = 0; i < layout_.values.size(); ++i) {
     if (!std::isfinite(*layout_.values[i])) {
       outcome.end = RunEnd::SolverFailed;
+      outcome.failed_component = components_[column_owner_[i]]->setup.name;
       outcome.failure = {components_[column_owner_[i]]->info->name, t, "'" + layout_.names[i] + "' is NaN or infinite",
                          "check the model's equations near this time"};
       return false;
@@ -626,84 +636,150 @@ void SimulatorManager::EndCycle(std::size_t index, double end_time, double compu
 }
 
 RunOutcome SimulatorManager::Run() {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double cpu_start = ProcessCpuSeconds();
+  RunOutcome outcome;
+  if (Prepare(outcome) && Begin(outcome)) AdvanceTo(grid_.stop_time(), outcome);
+  return Finish(std::move(outcome));
+}
+
+bool SimulatorManager::Prepare(RunOutcome& outcome) {
+  wall_start_ = std::chrono::steady_clock::now();
+  cpu_start_ = ProcessCpuSeconds();
   cycle_steps_.assign(components_.size(), 0);
   statistics_.realtime = settings_.realtime;
   for (SimulationObserver* observer : observers_) observer->OnStart(layout_, grid_.stop_time());
-
-  RunOutcome outcome;
-  if (!StateSelectionAtStart(StartPhase::Choose, outcome)) return Finish(outcome);
+  if (!StateSelectionAtStart(StartPhase::Choose, outcome)) return false;
   // Memories settle before any output is routed (a Step's output depends on
-  // its own), then again once every input holds its routed start value.
-  if (!StartEvents(outcome)) return Finish(outcome);
-  if (!UpdateOutputs(0, true, outcome)) return Finish(outcome);
+  // its own), then again in Begin once every input holds its routed start value.
+  if (!StartEvents(outcome)) return false;
+  if (!UpdateOutputs(0, true, outcome)) return false;
   Exchange();
-  if (!StartEvents(outcome)) return Finish(outcome);
-  if (!InitializeIntegrators(outcome)) return Finish(outcome);
+  return true;
+}
+
+bool SimulatorManager::Begin(RunOutcome& outcome) {
+  if (!StartEvents(outcome)) return false;
+  if (!InitializeIntegrators(outcome)) return false;
   for (const std::unique_ptr<Component>& component : components_) component->outputs_current = false;
-  if (!UpdateOutputs(0, true, outcome)) return Finish(outcome);
-  if (!StateSelectionAtStart(StartPhase::CheckGivenStarts, outcome)) return Finish(outcome);
+  if (!UpdateOutputs(0, true, outcome)) return false;
+  if (!StateSelectionAtStart(StartPhase::CheckGivenStarts, outcome)) return false;
   Exchange();
-  if (!Record(0, outcome)) return Finish(outcome);
+  return true;
+}
 
-  const bool stretch = StretchesSyncSteps();
+bool SimulatorManager::StartSteps(RunOutcome& outcome) {
+  if (!Record(0, outcome)) return false;
+  steps_started_ = true;
+  stretch_ = StretchesSyncSteps();
+  next_output_ = grid_.steps_per_output();
+  next_cycle_ = grid_.steps_per_cycle();
+  cycle_start_ = std::chrono::steady_clock::now();
+  pacer_ = std::make_unique<RealtimePacer>(grid_.cycle_period(), settings_.interrupt_flag, settings_.interrupt_fd);
+  return true;
+}
+
+bool SimulatorManager::Stopped(RunOutcome& outcome) const {
+  outcome.time_reached = t_;
+  return false;
+}
+
+bool SimulatorManager::finished() const { return terminated_ || (steps_started_ && k_ >= grid_.step_count()); }
+
+bool SimulatorManager::AdvanceTo(double time, RunOutcome& outcome) {
+  // Inputs set from outside reach this application's own routes before it advances.
+  if (inputs_set_) {
+    inputs_set_ = false;
+    if (!UpdateOutputs(t_, false, outcome)) return Stopped(outcome);
+    Exchange();
+  }
+  if (!steps_started_ && !StartSteps(outcome)) return Stopped(outcome);
   const std::int64_t last = grid_.step_count();
-  std::int64_t k = 0;
-  std::int64_t next_output = grid_.steps_per_output();
-  std::int64_t next_cycle = grid_.steps_per_cycle();
-  std::size_t cycle_index = 0;
-  double t = 0;
-  auto cycle_start = std::chrono::steady_clock::now();
-  RealtimePacer pacer(grid_.cycle_period(), settings_.interrupt_flag, settings_.interrupt_fd);
-
-  while (k < last) {
+  const std::int64_t until =
+      time >= grid_.stop_time() ? last : std::clamp<std::int64_t>(std::llround(time / grid_.time_step()), 0, last);
+  while (k_ < until) {
     if (settings_.interrupt_flag != nullptr && *settings_.interrupt_flag != 0) {
       outcome.end = RunEnd::Interrupted;
       outcome.signal = *settings_.interrupt_flag;
-      break;
+      return Stopped(outcome);
     }
-    const std::int64_t target_k = stretch ? std::min({next_output, next_cycle, last}) : k + 1;
+    const std::int64_t target_k = stretch_ ? std::min({next_output_, next_cycle_, until}) : k_ + 1;
     const double target = grid_.Time(target_k);
     double reached = target;
-    if (!AdvanceAll(t, target, stretch, reached, outcome)) break;
+    if (!AdvanceAll(t_, target, stretch_, reached, outcome)) return Stopped(outcome);
     ++statistics_.sync_steps;
     if (outcome.terminated) {  // the last row, at the event
-      t = reached;
-      if (last_row_time_ != t) Record(t, outcome);
-      break;
+      t_ = reached;
+      terminated_ = true;
+      if (last_row_time_ != t_) Record(t_, outcome);
+      return Stopped(outcome);
     }
     const bool on_grid = reached >= target;
-    if (on_grid) k = target_k;
-    t = on_grid ? target : reached;
-    if (!ReviewStateSelection(t, outcome)) break;
-    if (!UpdateOutputs(t, false, outcome)) break;
+    if (on_grid) k_ = target_k;
+    t_ = on_grid ? target : reached;
+    if (!ReviewStateSelection(t_, outcome)) return Stopped(outcome);
+    if (!UpdateOutputs(t_, false, outcome)) return Stopped(outcome);
     // An event row after an event at this instant is this row already.
-    if (on_grid && (k == next_output || k == last)) {
-      if (last_row_time_ != t && !Record(t, outcome)) break;
-      next_output += grid_.steps_per_output();
+    if (on_grid && (k_ == next_output_ || k_ == last)) {
+      if (last_row_time_ != t_ && !Record(t_, outcome)) return Stopped(outcome);
+      next_output_ += grid_.steps_per_output();
     }
     Exchange();
-    if (on_grid && (k == next_cycle || k == last)) {
+    if (on_grid && (k_ == next_cycle_ || k_ == last)) {
       const auto now = std::chrono::steady_clock::now();
-      EndCycle(cycle_index++, t, std::chrono::duration<double>(now - cycle_start).count(), now);
-      next_cycle += grid_.steps_per_cycle();
-      cycle_start = now;
+      EndCycle(cycle_index_++, t_, std::chrono::duration<double>(now - cycle_start_).count(), now);
+      next_cycle_ += grid_.steps_per_cycle();
+      cycle_start_ = now;
       if (settings_.realtime) {
-        if (!pacer.WaitForCycleEnd()) ++statistics_.not_realtime_cycles;
-        cycle_start = std::chrono::steady_clock::now();
+        if (!pacer_->WaitForCycleEnd()) ++statistics_.not_realtime_cycles;
+        cycle_start_ = std::chrono::steady_clock::now();
       }
     }
   }
-  outcome.time_reached = t;
-  statistics_.terminated = outcome.terminated;
-  statistics_.simulated_seconds = t;
-  statistics_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  statistics_.cpu_seconds = ProcessCpuSeconds() - cpu_start;
-  return Finish(outcome);
+  outcome.time_reached = t_;
+  return true;
+}
+
+const double* SimulatorManager::RoutedSource(std::size_t component, ResultColumn::Source source, std::uint32_t index) {
+  if (component >= components_.size()) return nullptr;
+  Component& from = *components_[component];
+  const CompiledModel& model = *from.setup.model;
+  switch (source) {
+    case ResultColumn::Source::Output:
+      if (index >= model.output_count) return nullptr;
+      from.outputs_routed = true;
+      return &from.instance->out[index];
+    case ResultColumn::Source::Input: return index < model.input_count ? &from.instance->u[index] : nullptr;
+    case ResultColumn::Source::Unknown: return index < model.unknown_count ? &from.instance->y[index] : nullptr;
+  }
+  return nullptr;
+}
+
+void SimulatorManager::SetInput(std::size_t component, std::uint32_t input, double value) {
+  Component& to = *components_[component];
+  CDPM_CHECK(input < to.setup.model->input_count, "an input set from outside is out of range");
+  double& destination = to.instance->u[input];
+  if (destination == value) return;
+  destination = value;
+  to.outputs_current = false;
+  to.integrator->InputsChanged();
+  inputs_set_ = true;
+}
+
+std::vector<std::string> SimulatorManager::ColumnNames(const std::vector<ComponentSetup>& components) {
+  std::vector<std::string> names;
+  for (const ComponentSetup& component : components) {
+    for (const ResultColumn& column : component.model->columns) names.push_back(Prefixed(component.name, column.name));
+  }
+  return names;
 }
 
 RunOutcome SimulatorManager::Finish(RunOutcome outcome) {
+  // A run that wrote its first row is measured; one that failed before keeps no times.
+  if (steps_started_) {
+    statistics_.terminated = outcome.terminated;
+    statistics_.simulated_seconds = t_;
+    statistics_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+    statistics_.cpu_seconds = ProcessCpuSeconds() - cpu_start_;
+  }
   if (outcome.end == RunEnd::SolverFailed && outcome.time_reached < outcome.failure.time) {
     outcome.time_reached = outcome.failure.time;
   }

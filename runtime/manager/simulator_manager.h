@@ -41,6 +41,7 @@
 
 #include "runtime/integrators/integration_base.h"
 #include "runtime/manager/observer.h"
+#include "runtime/manager/realtime_pacer.h"
 #include "runtime/manager/run_statistics.h"
 #include "runtime/manager/time_grid.h"
 #include "runtime/model/compiled_model.h"
@@ -115,6 +116,8 @@ class SimulatorManager {
   bool Begin(RunOutcome& outcome);
   // Sync steps until `time`, a grid instant or StopTime, with the inputs set
   // since the last call held; the first call writes the row at 0 first.
+  // False when the run stopped before `time`: a failure, an interrupt, an
+  // observer's refusal or a `when` that terminated.
   bool AdvanceTo(double time, RunOutcome& outcome);
   bool finished() const;  // StopTime reached, or a `when` terminated the run
   // The statistics completed and the observers told; the last call.
@@ -126,6 +129,10 @@ class SimulatorManager {
   const double* RoutedSource(std::size_t component, ResultColumn::Source source, std::uint32_t index);
   // A component's input, set from outside between the stepping calls.
   void SetInput(std::size_t component, std::uint32_t input, double value);
+
+  // The result columns that Setup gives `components` (layout().names), for a
+  // process that shows the results of an application it does not run.
+  static std::vector<std::string> ColumnNames(const std::vector<ComponentSetup>& components);
 
   const TimeGrid& grid() const { return grid_; }
   const ResultLayout& layout() const { return layout_; }
@@ -174,6 +181,10 @@ class SimulatorManager {
   bool UpdateOutputs(double t, bool for_row, RunOutcome& outcome);
   void Exchange();
   bool Record(double t, RunOutcome& outcome);
+  // The first AdvanceTo: the row at 0, and the sync steps' counters.
+  bool StartSteps(RunOutcome& outcome);
+  // Where the stepping ended early: the outcome's time is the last instant reached.
+  bool Stopped(RunOutcome& outcome) const;
   void EndCycle(std::size_t index, double end_time, double compute_seconds,
                 std::chrono::steady_clock::time_point wall_clock);
 
@@ -189,6 +200,21 @@ class SimulatorManager {
   std::optional<std::size_t> splitter_;  // the component that splits sync steps at its events
   bool split_for_event_rows_ = false;    // --event-rows and some component has events
   double last_row_time_ = std::numeric_limits<double>::quiet_NaN();  // the time of the last row written
+
+  // The stepping's place between calls (Prepare ... Finish).
+  std::chrono::steady_clock::time_point wall_start_;
+  double cpu_start_ = 0;
+  bool steps_started_ = false;  // the row at 0 is written
+  bool inputs_set_ = false;     // SetInput changed an input since the last exchange
+  bool terminated_ = false;
+  bool stretch_ = false;
+  std::int64_t k_ = 0;  // the grid instant reached
+  std::int64_t next_output_ = 0;
+  std::int64_t next_cycle_ = 0;
+  std::size_t cycle_index_ = 0;
+  double t_ = 0;
+  std::chrono::steady_clock::time_point cycle_start_;
+  std::unique_ptr<RealtimePacer> pacer_;
 };
 
 }  // namespace cdpm::runtime

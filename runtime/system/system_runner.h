@@ -71,6 +71,15 @@ struct ApplicationStatistics {
   RunStatistics statistics;
 };
 
+// The system's own work, for `--stats` (rank 0's view).
+struct SystemStatistics {
+  std::size_t periods = 0;    // synchronisation periods advanced
+  std::size_t exchanges = 0;  // instants whose values crossed: two at 0, then one per period
+  double exchange_seconds = 0;      // in the transport and setting inputs, summed
+  double max_exchange_seconds = 0;  // the longest single exchange
+  double MeanExchangeSeconds() const { return exchanges == 0 ? 0 : exchange_seconds / static_cast<double>(exchanges); }
+};
+
 class SystemRunner {
  public:
   explicit SystemRunner(Transport& transport);
@@ -80,7 +89,9 @@ class SystemRunner {
 
   // Checks the settings (every application's cycle divides 1/fs, the output
   // step), sets up the applications placed on this rank and the routes.
-  // Called on every rank with the same arguments.
+  // Collective: called on every rank with the same arguments; a refusal of
+  // an application's own setup on one rank is returned on every rank (rank 0
+  // has the refusal itself, the others SystemRefusedOnAnotherRank).
   MaybeRefusal Setup(const SystemSettings& settings, std::vector<SystemApplicationSetup> applications,
                      std::vector<SystemRoute> routes);
 
@@ -96,6 +107,7 @@ class SystemRunner {
 
   // Rank 0, after Run: every application's statistics, in declaration order.
   const std::vector<ApplicationStatistics>& statistics() const;
+  const SystemStatistics& system_statistics() const;
   int rank_of(std::size_t application) const;
 
  private:

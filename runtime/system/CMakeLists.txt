@@ -1,0 +1,7 @@
+add_library(cdpm_system
+  in_process_transport.cpp
+  system_runner.cpp
+  wire.cpp
+  worker_pool.cpp)
+target_link_libraries(cdpm_system PUBLIC cdpm_options cdpm_manager fmt::fmt Threads::Threads)
+cdpm_stage_headers(cdpm_system runtime/system)

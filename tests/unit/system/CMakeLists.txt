@@ -1,0 +1,3 @@
+add_executable(system_runner_test system_runner_test.cpp)
+target_link_libraries(system_runner_test PRIVATE cdpm_options cdpm_system cdpm_manager_test_support GTest::gtest_main)
+gtest_discover_tests(system_runner_test DISCOVERY_TIMEOUT 30)
