@@ -483,12 +483,24 @@ SystemOutcome SystemRunner::State::End() {
   std::vector<std::string> per_rank;
   if (transport_error.empty() && !transport.GatherBytes(writer.bytes(), per_rank)) transport_error = transport.error();
   SystemOutcome result;
-  if (rank() != 0 || !transport_error.empty()) {
-    if (!transport_error.empty()) {
+  if (!transport_error.empty()) {
+    result.outcome.end = RunEnd::OutputFailed;
+    result.outcome.output_error = "the exchange between ranks failed: " + transport_error;
+  } else if (rank() != 0) {
+    // Only rank 0 reports; the others know who stopped the run, and the details of their own applications.
+    if (first_failure >= kStatusApplicationBase) {
+      const auto failed = static_cast<std::size_t>(first_failure - kStatusApplicationBase);
+      result.application = applications[failed].setup.name;
+      if (applications[failed].manager) {
+        result.outcome = applications[failed].outcome;
+      } else {
+        result.outcome.end = RunEnd::SolverFailed;
+      }
+      result.component = result.outcome.failed_component;
+    } else if (first_failure == kStatusOutputFailed) {
       result.outcome.end = RunEnd::OutputFailed;
-      result.outcome.output_error = "the exchange between ranks failed: " + transport_error;
     }
-    if (rank() != 0) return result;
+    return result;
   } else {
     std::vector<RunOutcome> outcomes(applications.size());
     statistics.assign(applications.size(), {});
