@@ -113,6 +113,11 @@ struct terminate_word : TAO_PEGTL_KEYWORD("terminate") {};
 
 struct top_level_keyword
     : pg::sor<kw_model_word, kw_application_word, kw_function_word, kw_import_word> {};
+
+// `system` is a keyword only where a top-level declaration starts, so models
+// may keep it as a name: it begins a system when a name and '{' follow.
+struct system_word : TAO_PEGTL_KEYWORD("system") {};
+struct kw_system : token<system_word> {};
 struct declaration_keyword
     : pg::sor<kw_const_word, kw_parameter_word, kw_input_word, kw_output_word, kw_var_word, kw_state_word,
               kw_algebraic_word, kw_discrete_word> {};
@@ -126,6 +131,10 @@ struct reserved_word
 // Names, numbers and strings.
 
 struct identifier_word : pg::identifier {};
+
+struct system_start : pg::seq<system_word, sep, identifier_word, sep, pg::one<'{'>> {};
+// What a block's items stop at: the next top-level declaration.
+struct top_level_start : pg::sor<top_level_keyword, system_start> {};
 
 // A use of a reserved word where a name belongs; the control names the word.
 struct reserved_word_as_name {};
@@ -349,7 +358,7 @@ struct block_end : pg::sor<close_brace_word, pg::eof> {};
 struct equation
     : pg::sor<for_loop, when_block, reinit_statement,
               pg::seq<pg::at<declaration_keyword>, pg::raise<declaration_in_equations>>,
-              pg::seq<pg::not_at<top_level_keyword>,
+              pg::seq<pg::not_at<top_level_start>,
                       pg::sor<pg::seq<pg::at<terminate_word, sep, pg::one<'('>>, terminate_statement>,
                               pg::seq<pg::at<identifier_word>, assignment>,
                               pg::seq<pg::not_at<block_end>, pg::raise<not_an_equation>>>>> {};
@@ -366,7 +375,7 @@ struct not_a_model_member {};
 struct when_outside_equations {};
 struct model_member
     : pg::sor<declaration, equations_block, pg::seq<pg::at<kw_when_word>, pg::raise<when_outside_equations>>,
-              pg::seq<pg::not_at<pg::sor<block_end, top_level_keyword>>, pg::raise<not_a_model_member>>> {};
+              pg::seq<pg::not_at<pg::sor<block_end, top_level_start>>, pg::raise<not_a_model_member>>> {};
 
 struct model_name : name_in<model_name> {};
 struct model_description : string_in<model_description> {};
@@ -409,7 +418,7 @@ struct setting
 
 struct not_a_setting {};
 struct block_setting
-    : pg::seq<pg::not_at<top_level_keyword>,
+    : pg::seq<pg::not_at<top_level_start>,
               pg::sor<setting, pg::seq<pg::not_at<block_end>, pg::raise<not_a_setting>>>> {};
 
 struct integrator_name : name_in<integrator_name> {};
@@ -445,7 +454,7 @@ struct connect_declaration
 struct not_an_application_item {};
 struct application_item
     : pg::sor<integrator_declaration, component_declaration, connect_declaration,
-              pg::seq<pg::not_at<top_level_keyword>,
+              pg::seq<pg::not_at<top_level_start>,
                       pg::sor<setting, pg::seq<pg::not_at<block_end>, pg::raise<not_an_application_item>>>>> {};
 
 struct application_name : name_in<application_name> {};
@@ -456,11 +465,61 @@ struct application_declaration
                   pg::star<recover<application_item, sync_statement>>, application_close> {};
 
 // ---------------------------------------------------------------------------
+// Systems: applications that exchange values every 1/fs (docs/language.md "Systems").
+
+struct system_member_name : name_in<system_member_name> {};
+struct system_member_colon : colon {};
+struct system_member_application : name_in<system_member_application> {};
+struct system_member_open : open_brace {};
+struct system_member_close : close_brace {};
+struct system_member_block
+    : pg::if_must<system_member_open, pg::star<recover<block_setting, sync_statement>>, system_member_close> {};
+struct system_member_semicolon : semicolon {};
+struct system_member_end : pg::sor<system_member_semicolon, system_member_block> {};
+struct system_member
+    : pg::if_must<kw_application, system_member_name, system_member_colon, system_member_application,
+                  system_member_end> {};
+
+// Any number of dotted names here; sema asks for member.component.variable.
+struct system_endpoint_first : name_in<system_endpoint_first> {};
+struct system_endpoint_dot : member_dot {};
+struct system_endpoint_part : name_in<system_endpoint_part> {};
+struct system_endpoint_index_close : close_bracket {};
+struct system_endpoint_index : pg::if_must<open_bracket, expression, system_endpoint_index_close> {};
+template <typename Side>
+struct system_endpoint
+    : pg::seq<system_endpoint_first, pg::star<pg::if_must<system_endpoint_dot, system_endpoint_part>>,
+              pg::opt<system_endpoint_index>> {};
+struct system_connect_source : system_endpoint<system_connect_source> {};
+struct system_connect_arrow : arrow {};
+struct system_connect_destination : system_endpoint<system_connect_destination> {};
+struct system_connect_semicolon : semicolon {};
+struct system_connect
+    : pg::if_must<kw_connect, system_connect_source, system_connect_arrow, system_connect_destination,
+                  system_connect_semicolon> {};
+
+// `application NAME {` is the next top-level application, after a system whose '}' is missing.
+struct application_start : pg::seq<kw_application, identifier_word, sep, pg::one<'{'>> {};
+struct not_a_system_item {};
+struct system_item
+    : pg::sor<pg::seq<pg::not_at<application_start>, system_member>, system_connect,
+              pg::seq<pg::not_at<top_level_start>,
+                      pg::sor<setting, pg::seq<pg::not_at<block_end>, pg::raise<not_a_system_item>>>>> {};
+
+struct system_name : name_in<system_name> {};
+struct system_open : open_brace {};
+struct system_close : close_brace {};
+struct system_declaration
+    : pg::if_must<kw_system, system_name, system_open, pg::star<recover<system_item, sync_statement>>,
+                  system_close> {};
+
+// ---------------------------------------------------------------------------
 // A file (section 2).
 
 struct not_a_declaration {};
 struct top_level_item
     : pg::sor<import_declaration, function_declaration, model_declaration, application_declaration,
+              pg::seq<pg::at<system_word, sep, identifier_word>, system_declaration>,
               pg::seq<pg::not_at<pg::eof>, pg::raise<not_a_declaration>>> {};
 
 struct byte_order_mark : pg::string<'\xEF', '\xBB', '\xBF'> {};

@@ -205,11 +205,41 @@ struct Application {
   SourceSpan span;
 };
 
+// `plant.motor.speed[2]` in a system's connect: names joined by dots (sema
+// asks for member.component.variable) and an optional index.
+struct SystemEndpoint {
+  std::vector<Identifier> path;
+  ExprId index = kNoExpr;
+  SourceSpan span;
+};
+
+struct SystemConnect {
+  SystemEndpoint from;
+  SystemEndpoint to;
+  SourceSpan span;
+};
+
+// `application plant : Plant;` or `application plant : Plant { rank = 1; }`.
+struct SystemMember {
+  Identifier name;
+  Identifier application;
+  std::vector<Setting> settings;
+  SourceSpan span;
+};
+
+struct System {
+  Identifier name;
+  std::vector<Setting> settings;
+  std::vector<SystemMember> members;
+  std::vector<SystemConnect> connects;
+  SourceSpan span;
+};
+
 // Text the parser skipped after a syntax error: what it would have declared
 // or defined is unknown, so names in it may be missing from the module.
 struct SyntaxGap {
   SourceSpan span;
-  bool top_level = false;  // a whole model, function, application or import
+  bool top_level = false;  // a whole model, function, application, system or import
 };
 
 struct Module {
@@ -223,6 +253,7 @@ struct Module {
   std::vector<Function> functions;
   std::vector<Model> models;
   std::vector<Application> applications;
+  std::vector<System> systems;
 
   const Expr& expr(ExprId id) const { return exprs[id.value]; }
   bool Has(ExprId id) const { return id.value < exprs.size(); }

@@ -54,6 +54,7 @@ struct CheckResult {
   std::vector<std::string> summaries;
   nlohmann::json models = nlohmann::json::array();
   nlohmann::json applications = nlohmann::json::array();
+  nlohmann::json systems = nlohmann::json::array();
   bool nothing_named = false;  // --model or --app names nothing in the file
 };
 
@@ -324,12 +325,48 @@ void SummarizeApplication(const ir::Program& program, const ir::Application& app
                                  {"connections", connections}});
 }
 
+void SummarizeSystem(const ir::Program& program, const ir::System& system, CheckResult& result) {
+  std::string members_text;
+  nlohmann::json members = nlohmann::json::array();
+  for (const ir::SystemMember& member : system.members) {
+    const std::string& application = program.applications.at(member.application).name;
+    members.push_back({{"name", member.name},
+                       {"application", application},
+                       {"rank", member.rank ? nlohmann::json(*member.rank) : nlohmann::json(nullptr)}});
+    members_text += (members_text.empty() ? "" : ", ") + member.name + ": " + application;
+    if (member.rank) members_text += fmt::format(" on rank {}", *member.rank);
+  }
+  const auto end_name = [&](const ir::SystemSignalEnd& end) {
+    const ir::SystemMember& member = system.members.at(end.member);
+    return member.name + "." + EndName(program, program.applications.at(member.application), end.signal);
+  };
+  std::string connections_text;
+  nlohmann::json connections = nlohmann::json::array();
+  for (const ir::SystemConnection& connection : system.connections) {
+    const std::string from = end_name(connection.from);
+    const std::string to = end_name(connection.to);
+    connections.push_back({{"from", from}, {"to", to}});
+    connections_text += (connections_text.empty() ? "" : ", ") + from + " -> " + to;
+  }
+  result.summaries.push_back(fmt::format("system {}: fs {} Hz, StopTime {} s, {}{}, {}{}", system.name, system.fs,
+                                         system.stop_time, Counted(system.members.size(), "member"),
+                                         members_text.empty() ? "" : " (" + members_text + ")",
+                                         Counted(system.connections.size(), "connection"),
+                                         connections_text.empty() ? "" : " (" + connections_text + ")"));
+  result.systems.push_back({{"name", system.name},
+                            {"fs", system.fs},
+                            {"stop_time", system.stop_time},
+                            {"members", members},
+                            {"connections", connections}});
+}
+
 // What `check` reports on: the application or model named, or everything
 // in the checked file itself (imported ones are resolved, and their errors
 // shown, but not reported on). An application brings its components' models.
 // False after reporting that --model or --app names nothing in the file.
 bool Select(const CheckOptions& options, const ir::Program& program, std::vector<const ir::ResolvedModel*>& models,
-            std::vector<const ir::Application*>& applications, DiagnosticEngine& diagnostics) {
+            std::vector<const ir::Application*>& applications, std::vector<const ir::System*>& systems,
+            DiagnosticEngine& diagnostics) {
   const auto add_model = [&](const ir::ResolvedModel& model) {
     if (std::find(models.begin(), models.end(), &model) == models.end()) models.push_back(&model);
   };
@@ -364,6 +401,9 @@ bool Select(const CheckOptions& options, const ir::Program& program, std::vector
   for (const ir::Application& app : program.applications) {
     if (app.in_main_file) applications.push_back(&app);
   }
+  for (const ir::System& system : program.systems) {
+    if (system.in_main_file) systems.push_back(&system);
+  }
   return true;
 }
 
@@ -371,13 +411,15 @@ CheckResult Summarize(const CheckOptions& options, const ir::Program& program, D
   CheckResult result;
   std::vector<const ir::ResolvedModel*> models;
   std::vector<const ir::Application*> applications;
-  if (!Select(options, program, models, applications, diagnostics)) {
+  std::vector<const ir::System*> systems;
+  if (!Select(options, program, models, applications, systems, diagnostics)) {
     result.nothing_named = true;
     return result;
   }
   for (const ir::ResolvedModel* model : models) SummarizeModel(options, *model, diagnostics, result);
   for (const ir::Application* app : applications) SummarizeApplication(program, *app, diagnostics, result);
-  if (models.empty() && applications.empty()) {
+  for (const ir::System* system : systems) SummarizeSystem(program, *system, result);
+  if (models.empty() && applications.empty() && systems.empty()) {
     diagnostics.Emit(SourceSpan{}, DiagnosticId::NothingToCheck, options.file);
   }
   return result;
@@ -395,7 +437,7 @@ bool Report(const CheckOptions& options, const CheckResult& result, const Diagno
   std::ostringstream out;
   if (options.json) {
     nlohmann::json report = {
-        {"models", result.models}, {"applications", result.applications}, {"diagnostics", RenderJson(diagnostics)}};
+        {"models", result.models}, {"applications", result.applications}, {"systems", result.systems}, {"diagnostics", RenderJson(diagnostics)}};
     out << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
   } else {
     for (const std::string& summary : result.summaries) {

@@ -32,6 +32,8 @@ bool ClosesBlock(DiagnosticId id) {
     case DiagnosticId::ExpectedCloseBraceIntegrator:
     case DiagnosticId::ExpectedCloseBraceComponent:
     case DiagnosticId::ExpectedCloseBraceApplication:
+    case DiagnosticId::ExpectedCloseBraceSystem:
+    case DiagnosticId::ExpectedCloseBraceSystemMember:
       return true;
     default:
       return false;
@@ -104,6 +106,7 @@ ModuleBuilder::ModuleBuilder(std::string_view text, FileId file, DiagnosticEngin
 ModuleBuilder::Checkpoint ModuleBuilder::Save() const {
   const ast::Model* model = module_.models.empty() ? nullptr : &module_.models.back();
   const ast::Application* application = module_.applications.empty() ? nullptr : &module_.applications.back();
+  const ast::System* system = module_.systems.empty() ? nullptr : &module_.systems.back();
   return {operands_.size(),
           call_marks_.size(),
           unary_marks_.size(),
@@ -118,7 +121,10 @@ ModuleBuilder::Checkpoint ModuleBuilder::Save() const {
           model ? model->declarations.size() : 0,
           application ? application->integrators.size() : 0,
           application ? application->components.size() : 0,
-          application ? application->connects.size() : 0};
+          application ? application->connects.size() : 0,
+          module_.systems.size(),
+          system ? system->members.size() : 0,
+          system ? system->connects.size() : 0};
 }
 
 void ModuleBuilder::Restore(const Checkpoint& checkpoint) {
@@ -143,6 +149,11 @@ void ModuleBuilder::Restore(const Checkpoint& checkpoint) {
     if (application.integrators.size() > checkpoint.integrators) application.integrators.resize(checkpoint.integrators);
     if (application.components.size() > checkpoint.components) application.components.resize(checkpoint.components);
     if (application.connects.size() > checkpoint.connects) application.connects.resize(checkpoint.connects);
+  }
+  if (!module_.systems.empty() && module_.systems.size() == checkpoint.systems) {
+    ast::System& system = module_.systems.back();
+    if (system.members.size() > checkpoint.system_members) system.members.resize(checkpoint.system_members);
+    if (system.connects.size() > checkpoint.system_connects) system.connects.resize(checkpoint.system_connects);
   }
 }
 
@@ -543,11 +554,15 @@ void ModuleBuilder::AddTerminate(const char* semicolon) {
 // --- applications ---
 
 std::vector<ast::Setting>& ModuleBuilder::CurrentSettings() {
+  if (setting_target_ == SettingTarget::System) return module_.systems.back().settings;
+  if (setting_target_ == SettingTarget::SystemMember) return module_.systems.back().members.back().settings;
   ast::Application& application = module_.applications.back();
   switch (setting_target_) {
     case SettingTarget::Integrator: return application.integrators.back().properties;
     case SettingTarget::Component: return application.components.back().settings;
-    case SettingTarget::Application: break;
+    case SettingTarget::Application:
+    case SettingTarget::System:
+    case SettingTarget::SystemMember: break;
   }
   return application.settings;
 }
@@ -627,6 +642,60 @@ void ModuleBuilder::EndEndpoint(bool source) { (source ? connect_.from : connect
 void ModuleBuilder::AddConnect(const char* semicolon) {
   connect_.span = Span(Offset(pending_begin_), Offset(semicolon) + 1);
   module_.applications.back().connects.push_back(connect_);
+}
+
+// --- systems ---
+
+void ModuleBuilder::SetSystemName(const char* begin) {
+  ast::System system;
+  system.name = IdentifierAt(begin);
+  system.span = Span(Offset(pending_begin_), system.name.span.end);
+  module_.systems.push_back(std::move(system));
+  setting_target_ = SettingTarget::System;
+}
+
+void ModuleBuilder::EndSystem(const char* close) { module_.systems.back().span.end = Offset(close) + 1; }
+
+void ModuleBuilder::SetSystemMemberName(const char* begin) {
+  ast::SystemMember member;
+  member.name = IdentifierAt(begin);
+  member.span = Span(Offset(pending_begin_), member.name.span.end);
+  module_.systems.back().members.push_back(std::move(member));
+  setting_target_ = SettingTarget::SystemMember;
+}
+
+void ModuleBuilder::SetSystemMemberApplication(const char* begin) {
+  module_.systems.back().members.back().application = IdentifierAt(begin);
+}
+
+void ModuleBuilder::EndSystemMember(const char* end) {
+  module_.systems.back().members.back().span.end = Offset(end) + 1;
+  setting_target_ = SettingTarget::System;
+}
+
+void ModuleBuilder::BeginSystemEndpoint(const char* begin) {
+  system_endpoint_ = ast::SystemEndpoint{};
+  system_endpoint_.path.push_back(IdentifierAt(begin));
+  system_endpoint_.span = system_endpoint_.path.back().span;
+}
+
+void ModuleBuilder::AddSystemEndpointPart(const char* begin) {
+  system_endpoint_.path.push_back(IdentifierAt(begin));
+  system_endpoint_.span.end = system_endpoint_.path.back().span.end;
+}
+
+void ModuleBuilder::SetSystemEndpointIndex(const char* close) {
+  system_endpoint_.index = PopOperand();
+  system_endpoint_.span.end = Offset(close) + 1;
+}
+
+void ModuleBuilder::EndSystemEndpoint(bool source) {
+  (source ? system_connect_.from : system_connect_.to) = std::move(system_endpoint_);
+}
+
+void ModuleBuilder::AddSystemConnect(const char* semicolon) {
+  system_connect_.span = Span(Offset(pending_begin_), Offset(semicolon) + 1);
+  module_.systems.back().connects.push_back(system_connect_);
 }
 
 }  // namespace cdpm::parse

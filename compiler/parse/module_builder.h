@@ -141,13 +141,26 @@ class ModuleBuilder {
   void BeginConnect(const char* keyword) { pending_begin_ = keyword; }
   void AddConnect(const char* semicolon);
 
+  void BeginSystem(const char* keyword) { pending_begin_ = keyword; }
+  void SetSystemName(const char* begin);
+  void EndSystem(const char* close);
+  void SetSystemMemberName(const char* begin);
+  void SetSystemMemberApplication(const char* begin);
+  // At the member's ';' or the '}' of its settings.
+  void EndSystemMember(const char* end);
+  void BeginSystemEndpoint(const char* begin);
+  void AddSystemEndpointPart(const char* begin);
+  void SetSystemEndpointIndex(const char* close);
+  void EndSystemEndpoint(bool source);
+  void AddSystemConnect(const char* semicolon);
+
   void OpenBrace(const char* brace) { open_braces_.push_back(Offset(brace)); }
   void CloseBrace() {
     if (!open_braces_.empty()) open_braces_.pop_back();
   }
 
  private:
-  enum class SettingTarget : std::uint8_t { Application, Integrator, Component };
+  enum class SettingTarget : std::uint8_t { Application, Integrator, Component, System, SystemMember };
 
   // Stack heights and part counts restored after an error, so that a failed
   // statement leaves no half-built parts behind: a declaration, a component,
@@ -156,6 +169,7 @@ class ModuleBuilder {
     std::size_t operands, call_marks, unary_marks, prefix_operators, reductions, open_blocks, block_begins, open_braces;
     SettingTarget setting_target;
     std::size_t models, applications, declarations, integrators, components, connects;
+    std::size_t systems, system_members, system_connects;
   };
 
   struct PrefixOperator {
@@ -232,6 +246,8 @@ class ModuleBuilder {
   ast::Setting setting_;
   ast::Endpoint endpoint_;
   ast::Connect connect_;
+  ast::SystemEndpoint system_endpoint_;
+  ast::SystemConnect system_connect_;
 };
 
 }  // namespace cdpm::parse

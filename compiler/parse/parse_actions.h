@@ -211,6 +211,25 @@ struct Action<g::connect_destination> {
 };
 CDPM_ACTION_AT_BEGIN(connect_semicolon, AddConnect)
 
+// --- systems ---
+CDPM_ACTION_AT_BEGIN(kw_system, BeginSystem)
+CDPM_ACTION_AT_BEGIN(system_name, SetSystemName)
+CDPM_ACTION_AT_BEGIN(system_member_name, SetSystemMemberName)
+CDPM_ACTION_AT_BEGIN(system_member_application, SetSystemMemberApplication)
+CDPM_ACTION_AT_BEGIN(system_member_semicolon, EndSystemMember)
+CDPM_ACTION_AT_BEGIN(system_endpoint_first, BeginSystemEndpoint)
+CDPM_ACTION_AT_BEGIN(system_endpoint_part, AddSystemEndpointPart)
+CDPM_ACTION_AT_BEGIN(system_endpoint_index_close, SetSystemEndpointIndex)
+template <>
+struct Action<g::system_connect_source> {
+  static void apply0(ModuleBuilder& b) { b.EndSystemEndpoint(true); }
+};
+template <>
+struct Action<g::system_connect_destination> {
+  static void apply0(ModuleBuilder& b) { b.EndSystemEndpoint(false); }
+};
+CDPM_ACTION_AT_BEGIN(system_connect_semicolon, AddSystemConnect)
+
 // --- braces: opening ones are remembered for the note of a missing '}' ---
 struct OpenBraceAction {
   template <typename ActionInput>
@@ -221,6 +240,8 @@ template <> struct Action<g::model_open> : OpenBraceAction {};
 template <> struct Action<g::integrator_open> : OpenBraceAction {};
 template <> struct Action<g::component_open> : OpenBraceAction {};
 template <> struct Action<g::application_open> : OpenBraceAction {};
+template <> struct Action<g::system_open> : OpenBraceAction {};
+template <> struct Action<g::system_member_open> : OpenBraceAction {};
 
 template <>
 struct Action<g::equations_close> {
@@ -249,6 +270,22 @@ struct Action<g::application_close> {
   template <typename ActionInput>
   static void apply(const ActionInput& in, ModuleBuilder& b) {
     b.EndApplication(in.begin());
+    b.CloseBrace();
+  }
+};
+template <>
+struct Action<g::system_member_close> {
+  template <typename ActionInput>
+  static void apply(const ActionInput& in, ModuleBuilder& b) {
+    b.EndSystemMember(in.begin());
+    b.CloseBrace();
+  }
+};
+template <>
+struct Action<g::system_close> {
+  template <typename ActionInput>
+  static void apply(const ActionInput& in, ModuleBuilder& b) {
+    b.EndSystem(in.begin());
     b.CloseBrace();
   }
 };

@@ -12,7 +12,8 @@ bool IsIdentifierChar(char c) { return IsIdentifierStart(c) || (c >= '0' && c <=
 bool IsDigit(char c) { return c >= '0' && c <= '9'; }
 bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
 
-constexpr std::array<std::string_view, 4> kTopLevelKeywords = {"model", "application", "function", "import"};
+// `system` too: at depth 0 nothing else can begin with it.
+constexpr std::array<std::string_view, 5> kTopLevelKeywords = {"model", "application", "system", "function", "import"};
 constexpr std::array<std::string_view, 19> kStatementKeywords = {
     "const", "parameter", "input",      "output",    "var",     "state", "algebraic",   "discrete", "equations", "for",
     "when",  "reinit",    "integrator", "component", "connect", "model", "application", "function", "import"};

@@ -138,6 +138,22 @@ CDPM_SYNTAX_ERROR(application_name, ExpectedApplicationName)
 CDPM_SYNTAX_ERROR(application_open, ExpectedOpenBraceApplication)
 CDPM_SYNTAX_ERROR(application_close, ExpectedCloseBraceApplication)
 
+CDPM_SYNTAX_ERROR(system_name, ExpectedSystemName)
+CDPM_SYNTAX_ERROR(system_open, ExpectedOpenBraceSystem)
+CDPM_SYNTAX_ERROR(system_close, ExpectedCloseBraceSystem)
+CDPM_SYNTAX_ERROR(not_a_system_item, ExpectedSystemItem)
+CDPM_SYNTAX_ERROR(system_member_name, ExpectedSystemMemberName)
+CDPM_SYNTAX_ERROR(system_member_colon, ExpectedSystemMemberColon)
+CDPM_SYNTAX_ERROR(system_member_application, ExpectedSystemMemberApplication)
+CDPM_SYNTAX_ERROR_AFTER_TOKEN(system_member_end, ExpectedSystemMemberEnd)
+CDPM_SYNTAX_ERROR(system_member_close, ExpectedCloseBraceSystemMember)
+CDPM_SYNTAX_ERROR(system_connect_source, ExpectedSystemConnectSource)
+CDPM_SYNTAX_ERROR(system_endpoint_part, ExpectedSystemEndpointPart)
+CDPM_SYNTAX_ERROR(system_endpoint_index_close, ExpectedCloseBracket)
+CDPM_SYNTAX_ERROR(system_connect_arrow, ExpectedConnectArrow)
+CDPM_SYNTAX_ERROR(system_connect_destination, ExpectedSystemConnectDestination)
+CDPM_SYNTAX_ERROR_AFTER_TOKEN(system_connect_semicolon, ExpectedSemicolonAfterConnect)
+
 CDPM_SYNTAX_ERROR(not_a_declaration, ExpectedTopLevelDeclaration)
 
 #undef CDPM_SYNTAX_ERROR

@@ -7,6 +7,7 @@
 
 #include "compiler/sema/expr_lowering.h"
 #include "compiler/sema/limits.h"
+#include "compiler/sema/signal_ends.h"
 #include "compiler/sema/suggest.h"
 #include "runtime/catalogue/algorithm_catalogue.h"
 
@@ -328,44 +329,8 @@ class ApplicationResolver {
     application_.components.push_back(std::move(resolved));
   }
 
-  // The symbol a member name refers to, with a suggestion when it is unknown.
-  const Symbol* FindMember(const ModelResolution& model, const ast::Identifier& member, DiagnosticId unknown) {
-    const Symbol* symbol = model.scope.Find(member.text);
-    if (!symbol || symbol->kind == ast::DeclKind::Const) {
-      diagnostics_.Emit(member.span, unknown, model.model.name, member.text,
-                        SuggestionSuffix(member.text, model.scope.Names()));
-      return nullptr;
-    }
-    return symbol;
-  }
-
-  // Elements named by `member` or `member[index]`: one, or every element of an unindexed array.
-  std::optional<std::pair<std::int64_t, std::int64_t>> ElementRange(const Symbol& symbol, ast::ExprId index,
-                                                                    SourceSpan span, bool whole_array_allowed) {
-    if (symbol.size_failed) return std::nullopt;
-    if (index == ast::kNoExpr) {
-      if (!symbol.is_array || whole_array_allowed) return std::pair<std::int64_t, std::int64_t>{0, symbol.size};
-      diagnostics_.Emit(span, DiagnosticId::ArrayNeedsIndex, symbol.name(), symbol.size)
-          .Note(symbol.declaration->name.span, DiagnosticId::NoteDeclaredHere, symbol.name());
-      return std::nullopt;
-    }
-    if (!symbol.is_array) {
-      diagnostics_.Emit(span, DiagnosticId::NotAnArray, symbol.name(), DeclKindWithArticle(symbol.kind));
-      return std::nullopt;
-    }
-    std::optional<std::int64_t> element = lowering_.CompileTimeInteger(module_, index, "an index");
-    if (!element) return std::nullopt;
-    if (*element < 0 || *element >= symbol.size) {
-      diagnostics_.Emit(module_.expr(index).span, DiagnosticId::IndexOutOfRange, *element, symbol.name(), symbol.size,
-                        symbol.size - 1)
-          .Note(symbol.declaration->name.span, DiagnosticId::NoteDeclaredHere, symbol.name());
-      return std::nullopt;
-    }
-    return std::pair<std::int64_t, std::int64_t>{*element, *element + 1};
-  }
-
   void ResolveOverride(const ModelResolution& model, const ast::Setting& setting, ir::Component& component) {
-    const Symbol* symbol = FindMember(model, setting.name, DiagnosticId::UnknownOverride);
+    const Symbol* symbol = FindModelMember(model, setting.name, DiagnosticId::UnknownOverride, diagnostics_);
     if (!symbol) return;
     ast::DeclKind kind = symbol->kind;
     if (kind != ast::DeclKind::Parameter && kind != ast::DeclKind::State && kind != ast::DeclKind::Algebraic &&
@@ -375,7 +340,8 @@ class ApplicationResolver {
           .Note(symbol->declaration->name.span, DiagnosticId::NoteDeclaredHere, symbol->name());
       return;
     }
-    auto range = ElementRange(*symbol, setting.index, setting.span, /*whole_array_allowed=*/true);
+    auto range = ElementRange(*symbol, module_, setting.index, setting.span, /*whole_array_allowed=*/true, lowering_,
+                              diagnostics_);
     std::optional<double> value = NumberOf(setting);
     if (!range || !value) return;
     if (!std::isfinite(*value)) {
@@ -407,9 +373,10 @@ class ApplicationResolver {
     auto model = model_index_.find(ast_application_.components[component_ast_index_[component->second]].model.text);
     if (model == model_index_.end()) return std::nullopt;  // its unknown model is reported
     const ModelResolution& resolution = models_[resolved.model];
-    const Symbol* symbol = FindMember(resolution, endpoint.member, DiagnosticId::UnknownMember);
+    const Symbol* symbol = FindModelMember(resolution, endpoint.member, DiagnosticId::UnknownMember, diagnostics_);
     if (!symbol) return std::nullopt;
-    auto range = ElementRange(*symbol, endpoint.index, endpoint.span, /*whole_array_allowed=*/false);
+    auto range = ElementRange(*symbol, module_, endpoint.index, endpoint.span, /*whole_array_allowed=*/false, lowering_,
+                              diagnostics_);
     if (!range) return std::nullopt;
     ir::SignalEnd end;
     end.component = component->second;
@@ -422,25 +389,10 @@ class ApplicationResolver {
     std::optional<ResolvedEnd> from = ResolveEndpoint(connect.from);
     std::optional<ResolvedEnd> to = ResolveEndpoint(connect.to);
     if (!from || !to) return;
-    ast::DeclKind from_kind = from->symbol->kind;
-    bool ok = true;
-    if (from_kind != ast::DeclKind::Output && from_kind != ast::DeclKind::State && from_kind != ast::DeclKind::Algebraic &&
-        from_kind != ast::DeclKind::Discrete) {
-      diagnostics_.Emit(connect.from.span, DiagnosticId::ConnectSourceDirection, from->text, DeclKindWithArticle(from_kind))
-          .Note(from->symbol->declaration->name.span, DiagnosticId::NoteDeclaredHere, from->symbol->name());
-      ok = false;
+    if (!CheckConnectDirections({from->symbol, from->text, connect.from.span}, {to->symbol, to->text, connect.to.span},
+                                diagnostics_)) {
+      return;
     }
-    if (to->symbol->kind == ast::DeclKind::Discrete) {
-      diagnostics_.Emit(connect.to.span, DiagnosticId::ConnectToDiscrete, to->text)
-          .Note(to->symbol->declaration->name.span, DiagnosticId::NoteDeclaredHere, to->symbol->name());
-      ok = false;
-    } else if (to->symbol->kind != ast::DeclKind::Input) {
-      diagnostics_.Emit(connect.to.span, DiagnosticId::ConnectDestinationDirection, to->text,
-                        DeclKindWithArticle(to->symbol->kind))
-          .Note(to->symbol->declaration->name.span, DiagnosticId::NoteDeclaredHere, to->symbol->name());
-      ok = false;
-    }
-    if (!ok) return;
     auto [first, inserted] = input_sources_.try_emplace(to->text, connect.span);
     if (!inserted) {
       diagnostics_.Emit(connect.to.span, DiagnosticId::InputHasTwoSources, to->text)

@@ -41,6 +41,11 @@ void GlobalScope::AddModule(const SourceModule& source, DiagnosticEngine& diagno
              [](const ApplicationEntry& first) { return first.application->name.span; },
              DiagnosticId::DuplicateApplication, diagnostics);
   }
+  for (const ast::System& system : module.systems) {
+    AddNamed(systems_, system.name, SystemEntry{&module, &system, source.in_main_file},
+             [](const SystemEntry& first) { return first.system->name.span; }, DiagnosticId::DuplicateSystem,
+             diagnostics);
+  }
 }
 
 }  // namespace cdpm::sema

@@ -1,7 +1,7 @@
 #pragma once
 
-// The names every file of a program shares: functions, models and
-// applications, visible across a file and its imports regardless of order.
+// The names every file of a program shares: functions, models,
+// applications and systems, visible across a file and its imports regardless of order.
 
 #include <cstdint>
 #include <string>
@@ -38,6 +38,12 @@ struct ApplicationEntry {
   bool in_main_file = false;
 };
 
+struct SystemEntry {
+  const ast::Module* module = nullptr;
+  const ast::System* system = nullptr;
+  bool in_main_file = false;
+};
+
 // A table of named entries that reports a second definition of a name.
 template <typename Entry>
 struct NamedTable {
@@ -64,12 +70,14 @@ class GlobalScope {
   const NamedTable<FunctionEntry>& functions() const { return functions_; }
   const NamedTable<ModelEntry>& models() const { return models_; }
   const NamedTable<ApplicationEntry>& applications() const { return applications_; }
+  const NamedTable<SystemEntry>& systems() const { return systems_; }
   std::int64_t FunctionIndex(const FunctionEntry* entry) const { return entry - functions_.entries.data(); }
 
  private:
   NamedTable<FunctionEntry> functions_;
   NamedTable<ModelEntry> models_;
   NamedTable<ApplicationEntry> applications_;
+  NamedTable<SystemEntry> systems_;
 };
 
 }  // namespace cdpm::sema

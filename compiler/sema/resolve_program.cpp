@@ -6,6 +6,7 @@
 #include "compiler/sema/application_resolver.h"
 #include "compiler/sema/function_checks.h"
 #include "compiler/sema/model_resolver.h"
+#include "compiler/sema/system_resolver.h"
 
 namespace cdpm::sema {
 
@@ -25,6 +26,9 @@ ir::Program ResolveProgram(const std::vector<SourceModule>& modules, DiagnosticE
   ir::Program program;
   for (const ApplicationEntry& entry : globals.applications().entries) {
     program.applications.push_back(ResolveApplication(entry, models, model_index, globals, diagnostics));
+  }
+  for (const SystemEntry& entry : globals.systems().entries) {
+    program.systems.push_back(ResolveSystem(entry, program.applications, models, model_index, globals, diagnostics));
   }
   program.models.reserve(models.size());
   for (ModelResolution& resolution : models) program.models.push_back(std::move(resolution.model));
