@@ -115,7 +115,7 @@ struct top_level_keyword
     : pg::sor<kw_model_word, kw_application_word, kw_function_word, kw_import_word> {};
 
 // `system` is a keyword only where a top-level declaration starts, so models
-// may keep it as a name: it begins a system when a name and '{' follow.
+// may keep it as a name; inside a block, `system NAME {` ends the block.
 struct system_word : TAO_PEGTL_KEYWORD("system") {};
 struct kw_system : token<system_word> {};
 struct declaration_keyword
@@ -519,7 +519,7 @@ struct system_declaration
 struct not_a_declaration {};
 struct top_level_item
     : pg::sor<import_declaration, function_declaration, model_declaration, application_declaration,
-              pg::seq<pg::at<system_word, sep, identifier_word>, system_declaration>,
+              system_declaration,
               pg::seq<pg::not_at<pg::eof>, pg::raise<not_a_declaration>>> {};
 
 struct byte_order_mark : pg::string<'\xEF', '\xBB', '\xBF'> {};
