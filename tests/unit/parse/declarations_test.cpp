@@ -114,6 +114,43 @@ TEST(Applications, SettingsIntegratorsComponentsAndConnects) {
   EXPECT_EQ(parsed->Text(app.connects[1].span), "connect ctrl.command[1] -> pend.tau[i];");
 }
 
+TEST(Systems, SettingsMembersAndConnects) {
+  auto parsed = ParseText(R"(system Lab {
+  fs = 100;
+  application plant : Plant;
+  application ctrl : Control { rank = 1; }
+  connect plant.motor.speed -> ctrl.pid.measured;
+  connect ctrl.pid.command -> plant.motor.voltage[2];
+})");
+  ASSERT_TRUE(parsed->Messages().empty()) << parsed->Messages().front();
+  ASSERT_EQ(parsed->module.systems.size(), 1u);
+  const ast::System& system = parsed->module.systems[0];
+  EXPECT_EQ(system.name.text, "Lab");
+  ASSERT_EQ(system.settings.size(), 1u);
+  EXPECT_EQ(parsed->Show(system.settings[0].value), "100");
+  ASSERT_EQ(system.members.size(), 2u);
+  EXPECT_EQ(system.members[0].application.text, "Plant");
+  EXPECT_EQ(parsed->Text(system.members[0].span), "application plant : Plant;");
+  EXPECT_EQ(parsed->Text(system.members[1].span), "application ctrl : Control { rank = 1; }");
+  ASSERT_EQ(system.members[1].settings.size(), 1u);
+  EXPECT_EQ(system.members[1].settings[0].name.text, "rank");
+  ASSERT_EQ(system.connects.size(), 2u);
+  ASSERT_EQ(system.connects[0].from.path.size(), 3u);
+  EXPECT_EQ(system.connects[0].from.path[2].text, "speed");
+  EXPECT_EQ(parsed->Show(system.connects[1].to.index), "2");
+  EXPECT_EQ(parsed->Text(system.connects[1].to.span), "plant.motor.voltage[2]");
+  EXPECT_EQ(parsed->Text(system.connects[1].span), "connect ctrl.pid.command -> plant.motor.voltage[2];");
+}
+
+// `system` is a keyword only at the top level: inside a model it is a name.
+TEST(Systems, SystemIsANameInsideModels) {
+  auto parsed = ParseText("model M { parameter system = 1; state x; equations { x.ddt = -system * x; } }");
+  ASSERT_TRUE(parsed->Messages().empty()) << parsed->Messages().front();
+  EXPECT_TRUE(parsed->module.systems.empty());
+  ASSERT_EQ(parsed->module.models[0].declarations.size(), 2u);
+  EXPECT_EQ(parsed->module.models[0].declarations[0].name.text, "system");
+}
+
 TEST(Functions, ParametersAndBody) {
   auto parsed = ParseText("function sat(x, lo, hi) = min(max(x, lo), hi);");
   ASSERT_TRUE(parsed->Messages().empty());
