@@ -260,6 +260,20 @@ class SystemResolver {
     return false;
   }
 
+  static std::uint64_t InputKey(const ir::SignalEnd& end) { return std::uint64_t(end.component) << 32 | end.index; }
+
+  // The inputs an application connects itself, each with its connect; built
+  // once per application so that many system connects stay linear.
+  const std::unordered_map<std::uint64_t, SourceSpan>& InsideSources(std::uint32_t application) {
+    auto [sources, inserted] = inside_sources_.try_emplace(application);
+    if (inserted) {
+      for (const ir::Connection& connection : applications_[application].connections) {
+        sources->second.emplace(InputKey(connection.to), connection.span);
+      }
+    }
+    return sources->second;
+  }
+
   void ResolveConnect(const ast::SystemConnect& connect) {
     std::optional<ResolvedSystemEnd> from = ResolveEnd(connect.from);
     std::optional<ResolvedSystemEnd> to = ResolveEnd(connect.to);
@@ -273,13 +287,14 @@ class SystemResolver {
       return;
     }
     if (!CheckConnectDirections(from->symbol, to->symbol, diagnostics_)) return;
-    const ir::Application& destination = applications_[system_.members[to->end.member].application];
-    for (const ir::Connection& inside : destination.connections) {
-      if (inside.to.component == to->end.signal.component && inside.to.index == to->end.signal.index) {
-        diagnostics_.Emit(connect.to.span, DiagnosticId::InputConnectedInApplication, to->symbol.text, destination.name)
-            .Note(inside.span, DiagnosticId::NoteConnectedInApplication, to->symbol.text, destination.name);
-        return;
-      }
+    const std::uint32_t application = system_.members[to->end.member].application;
+    const std::unordered_map<std::uint64_t, SourceSpan>& inside = InsideSources(application);
+    auto connected = inside.find(InputKey(to->end.signal));
+    if (connected != inside.end()) {
+      const std::string& name = applications_[application].name;
+      diagnostics_.Emit(connect.to.span, DiagnosticId::InputConnectedInApplication, to->symbol.text, name)
+          .Note(connected->second, DiagnosticId::NoteConnectedInApplication, to->symbol.text, name);
+      return;
     }
     auto [first, inserted] = input_sources_.try_emplace(to->symbol.text, connect.span);
     if (!inserted) {
@@ -305,6 +320,7 @@ class SystemResolver {
   std::vector<SourceSpan> member_application_span_;              // resolved member -> its application's name
   std::vector<bool> member_known_;                               // resolved member -> its application exists
   std::unordered_map<std::string, SourceSpan> input_sources_;    // "ctrl.pid.measured" -> first connect
+  std::unordered_map<std::uint32_t, std::unordered_map<std::uint64_t, SourceSpan>> inside_sources_;
 };
 
 }  // namespace

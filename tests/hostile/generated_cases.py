@@ -123,6 +123,17 @@ def doubling_chain_distinct_arguments():
     return header(1, "past the limit of"), "\n".join(functions) + "\n" + one_state_model("f60(x)")
 
 
+def many_system_members():
+    # Members and connects are not limited: each is looked up in a map, so 10,000 of each stay linear.
+    count = 10_000
+    members = "".join(f"  application m{k} : App;\n" for k in range(count))
+    connects = "".join(f"  connect m{k}.lag.y -> m{(k + 1) % count}.lag.u;\n" for k in range(count))
+    body = ("model Lag {\n  input u = 0;\n  output y;\n  state x = 0;\n  equations { x.ddt = u - x; y = x; }\n}\n"
+            "application App { component lag : Lag { } }\n"
+            "system Big {\n" + members + connects + "}\n")
+    return header(0, args="check {file}", cpu_limit=SCALE_CPU_SECONDS), body
+
+
 def many_arguments_to_min():
     return header(0), one_state_model("min(" + ", ".join(["x"] * 200_000) + ")")
 
@@ -205,7 +216,7 @@ def many_exclusive_when_blocks():
 CASES = {case.__name__: case for case in (
     deep_parentheses, deep_unary_minus, deep_power_chain, deep_conditional_chain, deep_call_chain,
     deep_for_loops, wide_sum_expression, long_identifier, long_similar_identifiers, many_errors,
-    many_syntax_errors, huge_file, huge_file_run, many_models, doubling_function_chain, doubling_chain_distinct_arguments, many_arguments_to_min,
+    many_syntax_errors, huge_file, huge_file_run, many_models, many_system_members, doubling_function_chain, doubling_chain_distinct_arguments, many_arguments_to_min,
     binary_garbage, long_line_diagnostic, long_var_chain_check, long_var_chain_run, long_derivative_chain_run,
     deep_when_blocks, huge_when_block, unterminated_when_block, terminate_with_huge_reason, too_many_when_blocks,
     many_exclusive_when_blocks)}
