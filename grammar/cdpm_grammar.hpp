@@ -472,8 +472,12 @@ struct system_member_colon : colon {};
 struct system_member_application : name_in<system_member_application> {};
 struct system_member_open : open_brace {};
 struct system_member_close : close_brace {};
+// A member's settings end at the system's next item too, so that a missing '}' is reported there.
+struct member_setting
+    : pg::seq<pg::not_at<pg::sor<top_level_start, kw_application_word, kw_connect_word>>,
+              pg::sor<setting, pg::seq<pg::not_at<block_end>, pg::raise<not_a_setting>>>> {};
 struct system_member_block
-    : pg::if_must<system_member_open, pg::star<recover<block_setting, sync_statement>>, system_member_close> {};
+    : pg::if_must<system_member_open, pg::star<recover<member_setting, sync_statement>>, system_member_close> {};
 struct system_member_semicolon : semicolon {};
 struct system_member_end : pg::sor<system_member_semicolon, system_member_block> {};
 struct system_member
@@ -504,7 +508,8 @@ struct not_a_system_item {};
 struct system_item
     : pg::sor<pg::seq<pg::not_at<application_start>, system_member>, system_connect,
               pg::seq<pg::not_at<top_level_start>,
-                      pg::sor<setting, pg::seq<pg::not_at<block_end>, pg::raise<not_a_system_item>>>>> {};
+                      pg::sor<pg::seq<pg::at<reserved_word>, pg::raise<not_a_system_item>>, setting,
+                              pg::seq<pg::not_at<block_end>, pg::raise<not_a_system_item>>>>> {};
 
 struct system_name : name_in<system_name> {};
 struct system_open : open_brace {};

@@ -19,6 +19,9 @@ bool NamesAMissingThing(DiagnosticId id) {
     case DiagnosticId::UnknownComponent:
     case DiagnosticId::UnknownMember:
     case DiagnosticId::UnknownOverride:
+    case DiagnosticId::UnknownSystemApplication:
+    case DiagnosticId::UnknownSystemMember:
+    case DiagnosticId::UnknownApplicationComponent:
     case DiagnosticId::MissingStateEquation:
     case DiagnosticId::MissingAlgebraicEquation:
     case DiagnosticId::MissingDefinition: return true;

@@ -82,7 +82,7 @@ class SystemResolver {
 
   ir::System Resolve() {
     ResolveSettings();
-    if (ast_system_.members.empty()) {
+    if (ast_system_.members.empty() && !PartlySkipped()) {
       diagnostics_.Emit(ast_system_.name.span, DiagnosticId::SystemWithoutMembers, ast_system_.name.text);
     }
     for (const ast::SystemMember& member : ast_system_.members) ResolveMember(member);
@@ -92,6 +92,13 @@ class SystemResolver {
   }
 
  private:
+  // Whether a syntax error skipped text inside the system, which may have held its members.
+  bool PartlySkipped() const {
+    return std::any_of(module_.syntax_gaps.begin(), module_.syntax_gaps.end(), [&](const ast::SyntaxGap& gap) {
+      return gap.span.begin >= ast_system_.span.begin && gap.span.begin < ast_system_.span.end;
+    });
+  }
+
   // A number written as literals and arithmetic on them.
   std::optional<double> NumberOf(const ast::Setting& setting) {
     if (!module_.Has(setting.value)) return std::nullopt;
