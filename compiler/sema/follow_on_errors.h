@@ -19,7 +19,7 @@ class SkippedText {
  public:
   SkippedText(const SourceManager& sources, const std::vector<SourceModule>& modules);
 
-  // A whole model, function, application or import was skipped: the names it
+  // A whole model, function, application, system or import was skipped: the names it
   // declared are unknown, so resolving would mostly report its absence.
   bool skipped_top_level_item() const { return skipped_top_level_item_; }
 
