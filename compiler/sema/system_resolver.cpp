@@ -10,6 +10,7 @@
 #include "compiler/sema/limits.h"
 #include "compiler/sema/signal_ends.h"
 #include "compiler/sema/suggest.h"
+#include "runtime/catalogue/algorithm_catalogue.h"
 
 namespace cdpm::sema {
 namespace {
@@ -87,6 +88,7 @@ class SystemResolver {
     }
     for (const ast::SystemMember& member : ast_system_.members) ResolveMember(member);
     CheckRates();
+    CheckStepCount();
     for (const ast::SystemConnect& connect : ast_system_.connects) ResolveConnect(connect);
     return std::move(system_);
   }
@@ -150,7 +152,7 @@ class SystemResolver {
         continue;
       }
       if (name == "fs") system_.fs = *value, fs_setting_ = &setting;
-      if (name == "StopTime") system_.stop_time = *value;
+      if (name == "StopTime") system_.stop_time = *value, stop_time_setting_ = &setting;
     }
   }
 
@@ -190,6 +192,23 @@ class SystemResolver {
     member_application_span_.push_back(member.application.span);
     member_known_.push_back(application != nullptr);
     system_.members.push_back(std::move(resolved));
+  }
+
+  // The system's StopTime replaces each member's, whose run counts TimeSteps
+  // in doubles, exact only up to runtime::kMaxTimeSteps: the member with the
+  // smallest TimeStep counts the most.
+  void CheckStepCount() {
+    const ir::Application* finest = nullptr;
+    for (std::size_t i = 0; i < system_.members.size(); ++i) {
+      const ir::Application& application = applications_[system_.members[i].application];
+      if (member_known_[i] && (!finest || application.time_step < finest->time_step)) finest = &application;
+    }
+    if (!finest || !stop_time_setting_) return;
+    const double steps = system_.stop_time / finest->time_step;
+    if (steps <= runtime::kMaxTimeSteps) return;
+    diagnostics_.Emit(stop_time_setting_->span, DiagnosticId::TooManyTimeSteps, fmt::format("{}", system_.stop_time),
+                      fmt::format("{}", steps), fmt::format("{}", finest->time_step),
+                      fmt::format("{}", runtime::kMaxTimeSteps));
   }
 
   // The system period must hold a whole number of every member's cycles.
@@ -323,6 +342,7 @@ class SystemResolver {
   ExprLowering lowering_;
   ir::System system_;
   const ast::Setting* fs_setting_ = nullptr;
+  const ast::Setting* stop_time_setting_ = nullptr;
   std::unordered_map<std::string, std::uint32_t> member_index_;  // name -> resolved member
   std::vector<SourceSpan> member_application_span_;              // resolved member -> its application's name
   std::vector<bool> member_known_;                               // resolved member -> its application exists
