@@ -5,7 +5,7 @@ usage: check_documented_options.py CDPM REPO_ROOT
 
 The options are read from `cdpm COMMAND --help` for every command; the few
 options of other programs that the docs show (CTest, CMake, the golden
-tests' update script) are listed here by program.
+tests' update script, mpirun) are listed here by program.
 """
 import glob
 import os
@@ -17,6 +17,7 @@ OTHER_PROGRAMS = {
     "ctest": {"--test-dir", "--output-on-failure"},
     "cmake": {"--build"},
     "tests/golden/update.py": {"--update", "--cdpm"},
+    "mpirun": {"--host", "--allow-run-as-root", "--oversubscribe"},
 }
 OPTION = re.compile(r"(?<![\w-])--[a-z][a-z-]*")
 
