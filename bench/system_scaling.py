@@ -91,11 +91,11 @@ model Chain {
 }
 """
     apps = "".join(
-        f"application W{i} {{ TimeStep = 1e-5; fs = 1000; StopTime = 1; component c : Chain {{ }} }}\n"
+        f"application W{i} {{ TimeStep = 1e-5; fs = 1000; StopTime = 3; component c : Chain {{ }} }}\n"
         for i in range(count))
     members = "".join(f"  application w{i} : W{i};\n" for i in range(count))
     ring = "".join(f"  connect w{i}.c.y -> w{(i + 1) % count}.c.u;\n" for i in range(count))
-    return model + apps + f"system Ring {{ fs = 1000; StopTime = 1;\n{members}{ring}}}\n"
+    return model + apps + f"system Ring {{ fs = 1000; StopTime = 3;\n{members}{ring}}}\n"
 
 
 def main():
@@ -124,7 +124,7 @@ def main():
             t = wall(args, d)
             print(f"| {label} | {t:.3f} s | {t / base:.2f} | {(t - base) / instants * 1e6:.2f} µs |")
 
-        print("\n## 2. Applications of equal cost (80-state chain, RungeKutta4, TimeStep 1e-5, 1 s)\n")
+        print("\n## 2. Applications of equal cost (80-state chain, RungeKutta4, TimeStep 1e-5, 3 s)\n")
         print("| applications | --threads 1 | a thread each | speed-up | MPI, a rank each | speed-up |")
         print("|---|---|---|---|---|---|")
         for count in (2, 4):

@@ -1,5 +1,7 @@
 #include "runtime/system/worker_pool.h"
 
+#include <chrono>
+
 namespace cdpm::runtime {
 
 WorkerPool::WorkerPool(unsigned threads) {
@@ -15,51 +17,54 @@ WorkerPool::~WorkerPool() {
   for (std::thread& worker : workers_) worker.join();
 }
 
+template <typename Done>
+void WorkerPool::Await(std::condition_variable& signal, Done done) {
+  const auto spin_end =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(kSpinSeconds);
+  while (!done()) {
+    if (std::chrono::steady_clock::now() >= spin_end) {
+      std::unique_lock lock(mutex_);
+      signal.wait(lock, done);
+      return;
+    }
+    std::this_thread::yield();
+  }
+}
+
 void WorkerPool::Run(std::size_t count, const std::function<void(std::size_t)>& task) {
   if (workers_.empty()) {
     for (std::size_t i = 0; i < count; ++i) task(i);
     return;
   }
   {
+    // Under the mutex, so that a worker about to block cannot miss the batch.
     std::lock_guard lock(mutex_);
     task_ = &task;
     count_ = count;
-    next_ = 0;
-    idle_workers_ = 0;
-    ++batch_;
+    next_.store(0);
+    idle_workers_.store(0);
+    batch_.fetch_add(1);
   }
   wake_.notify_all();
   Drain();
-  std::unique_lock lock(mutex_);
-  idle_.wait(lock, [this] { return idle_workers_ == workers_.size(); });
+  Await(idle_, [this] { return idle_workers_.load() == workers_.size(); });
   task_ = nullptr;
 }
 
 void WorkerPool::Drain() {
-  for (;;) {
-    std::size_t i = 0;
-    {
-      std::lock_guard lock(mutex_);
-      if (next_ >= count_) return;
-      i = next_++;
-    }
-    (*task_)(i);
-  }
+  for (std::size_t i = next_.fetch_add(1); i < count_; i = next_.fetch_add(1)) (*task_)(i);
 }
 
 void WorkerPool::Work() {
   std::uint64_t seen = 0;
   for (;;) {
-    {
-      std::unique_lock lock(mutex_);
-      wake_.wait(lock, [&] { return stopping_ || batch_ != seen; });
-      if (stopping_) return;
-      seen = batch_;
-    }
+    Await(wake_, [&] { return stopping_.load() || batch_.load() != seen; });
+    if (stopping_.load()) return;
+    seen = batch_.load();
     Drain();
     {
       std::lock_guard lock(mutex_);
-      ++idle_workers_;
+      idle_workers_.fetch_add(1);
     }
     idle_.notify_one();
   }
