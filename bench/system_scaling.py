@@ -6,7 +6,7 @@ number a ratio against a baseline run in this script:
    one trivial component each, exchanging two values at 10 kHz for 10 s
    (100,000 instants), against the same two components routed inside one
    application at the same TimeStep (the same integration, the exchange
-   inside the manager). On threads, on one thread, and with MPI (2 ranks on
+   inside the manager), start-up excluded. On threads, on one thread, and with MPI (2 ranks on
    localhost) when cdpm is built with it.
 2. The speed-up of 2 and 4 applications of equal cost (a nonlinear chain of
    oscillators each, RungeKutta4 at TimeStep 1e-5, coupled in a ring) on one
@@ -111,9 +111,13 @@ def main():
         sync_app = write("sync_app.cdpm", SYNC_ONE_APP)
         instants = 100000
         out = ["-o", os.devnull]
+        # Each case also runs to 1e-4 s, so that start-up (compiling, and
+        # mpirun's launch) drops out of the cost per instant.
+        short = ["--stop", "0.0001"]
         base = wall([cdpm, "run", sync_app] + out, d)
+        base_steps = base - wall([cdpm, "run", sync_app] + out + short, d)
         print("## 1. One synchronisation of two applications (2 values each way), 100,000 instants\n")
-        print("| run | wall | over one application | per instant |")
+        print("| run | wall | over one application | cost per instant over one application (start-up excluded) |")
         print("|---|---|---|---|")
         print(f"| one application, routes inside (baseline) | {base:.3f} s | 1.00 | |")
         cases = [("system, a thread per application", [cdpm, "run", sync_system] + out),
@@ -122,7 +126,8 @@ def main():
             cases.append(("system, MPI, 2 ranks", MPIRUN + ["-n", "2", cdpm, "run", sync_system] + out))
         for label, args in cases:
             t = wall(args, d)
-            print(f"| {label} | {t:.3f} s | {t / base:.2f} | {(t - base) / instants * 1e6:.2f} µs |")
+            steps = t - wall(args + short, d)
+            print(f"| {label} | {t:.3f} s | {t / base:.2f} | {(steps - base_steps) / instants * 1e6:.2f} µs |")
 
         print("\n## 2. Applications of equal cost (80-state chain, RungeKutta4, TimeStep 1e-5, 3 s)\n")
         print("| applications | --threads 1 | a thread each | speed-up | MPI, a rank each | speed-up |")
