@@ -155,7 +155,27 @@ double CvodeAlgorithm::NextStepSize() const {
   return memory_ && CVodeGetCurrentStep(memory_.get(), &step) == CV_SUCCESS ? step : 0;
 }
 
+// A held input that jumped is a discontinuity the method's history does not
+// know: its error or convergence test then fails however far the step is cut,
+// whereas started afresh at the last point reached, as SUNDIALS advises at a
+// discontinuity, the step goes on.
 Status CvodeAlgorithm::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
+  const bool after_input_change = inputs_changed_;
+  inputs_changed_ = false;
+  Status status = AdvanceOnce(t_end, may_stop_early, report);
+  const bool history_failed = last_flag_ == CV_ERR_FAILURE || last_flag_ == CV_CONV_FAILURE;
+  if (status.ok() || !after_input_change || !history_failed || !(report.time_reached < t_end)) return status;
+  if (Status restarted = Restart(run_.t); !restarted.ok()) return restarted;
+  AdvanceReport retry;
+  status = AdvanceOnce(t_end, may_stop_early, retry);
+  retry.internal_steps += report.internal_steps;
+  retry.rejected_steps += report.rejected_steps + 1;
+  report = std::move(retry);
+  return status;
+}
+
+Status CvodeAlgorithm::AdvanceOnce(double t_end, bool may_stop_early, AdvanceReport& report) {
+  last_flag_ = 0;
   void* cvode = memory_.get();
   report.crossing_found = false;
   report.crossed.clear();
@@ -183,6 +203,7 @@ Status CvodeAlgorithm::Advance(double t_end, bool may_stop_early, AdvanceReport&
       [&] { std::copy(y, y + component->size(), component->y.begin()); },
       [&](int flag, double t) {
         if (flag == kWatchFailed) return ModelFailure(Info(), outcome.model_time, outcome.model_status, *component, kWatchRemedy);
+        last_flag_ = flag;
         return SolverFailure(flag, t);
       });
   if (status.ok() && outcome.found) {

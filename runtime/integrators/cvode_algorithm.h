@@ -31,8 +31,12 @@ class CvodeAlgorithm final : public IntegrationBase {
   double NextStepSize() const override;
   // CVodeReInit from the component's y.
   Status Restart(double t) override;
-  // The memories of the crossings may have changed with the inputs.
-  void InputsChanged() override { armed_ = false; }
+  // The memories of the crossings may have changed with the inputs, and a
+  // held input that jumped is a discontinuity (see Advance).
+  void InputsChanged() override {
+    armed_ = false;
+    inputs_changed_ = true;
+  }
 
  private:
   struct MemoryDeleter {
@@ -50,6 +54,7 @@ class CvodeAlgorithm final : public IntegrationBase {
   // Frees the SUNDIALS objects of an earlier Initialize, CVODE's memory first.
   void ReleaseSolver();
   Status SolverFailure(int flag, double t) const;
+  Status AdvanceOnce(double t_end, bool may_stop_early, AdvanceReport& report);
 
   int method_;
   const AlgorithmInfo* info_;
@@ -57,6 +62,8 @@ class CvodeAlgorithm final : public IntegrationBase {
   sundials_support::SolverRun run_;
   CrossingWatch watch_;
   bool armed_ = false;  // the watch's left end is the current time
+  bool inputs_changed_ = false;  // since the last Advance
+  int last_flag_ = 0;            // of the last CVode call that failed; 0: none
   // Declared so that CVODE's memory is freed first and the context last.
   sundials_support::Context context_;
   sundials_support::Vector y_;

@@ -24,6 +24,15 @@ system Second { fs = 50; StopTime = 1; application plant : Plant; application dr
   connect drive.src.v -> plant.lag.u; }
 """
 
+TERMINATING_MEMBER = """
+model Lag { input u = 0; state y = 0; equations { y.ddt = u - y; when y > 0.5 { terminate("half way"); } } }
+model Source { output v; equations { v = 1; } }
+application Plant { TimeStep = 0.01; fs = 100; component lag : Lag { } }
+application Drive { TimeStep = 0.01; fs = 100; component src : Source { } }
+system Stops { fs = 10; StopTime = 1; application plant : Plant; application drive : Drive;
+  connect drive.src.v -> plant.lag.u; }
+"""
+
 test = Test()
 directory = tempfile.mkdtemp(prefix="cdpm-e2e-systems-")
 two = os.path.join(directory, "two.cdpm")
@@ -64,6 +73,11 @@ test.check_code(test.run("run", two, "--app", "Plant", "--stop", "0.1"), 0, "--a
 usage("--step with a system", SAMPLE_HOLD, "--step", "1e-4", says=["--step", "TimeStep", "'Plant'", "'Controller'"])
 usage("--adaptive with a system", SAMPLE_HOLD, "--adaptive", says=["--adaptive", "AdaptiveTimeStep"])
 usage("--event-rows with a system", SAMPLE_HOLD, "--event-rows", says=["--event-rows", "system"])
+terminating = os.path.join(directory, "terminating.cdpm")
+with open(terminating, "w") as stream:
+    stream.write(TERMINATING_MEMBER)
+usage("a member whose `when` terminates", terminating,
+      says=["application 'plant'", "component 'lag'", "terminates", "run the application on its own"])
 usage("--split-results without -o", SAMPLE_HOLD, "--split-results", says=["--split-results needs -o FILE"])
 usage("--threads 0", SAMPLE_HOLD, "--threads", "0", says=["--threads must be", "not 0"])
 usage("--threads with an application", two, "--app", "Plant", "--threads", "2",
