@@ -99,8 +99,12 @@ class Ida final : public IntegrationBase {
   Status Advance(double t_end, bool may_stop_early, AdvanceReport& report) override;
   double NextStepSize() const override;
   Status Restart(double t) override;
-  // The memories of the crossings may have changed with the inputs.
-  void InputsChanged() override { armed_ = false; }
+  // The memories of the crossings may have changed with the inputs, and a
+  // held input that jumped is a discontinuity (see Advance).
+  void InputsChanged() override {
+    armed_ = false;
+    inputs_changed_ = true;
+  }
 
  private:
   struct MemoryDeleter {
@@ -121,12 +125,15 @@ class Ida final : public IntegrationBase {
   std::string StartResiduals(double t0, std::string& remedy) const;
   void CopyOut();
   Status SolverFailure(int flag, double t) const;
+  Status AdvanceOnce(double t_end, bool may_stop_early, AdvanceReport& report);
   // SingularMatrixReason for IDA's last linear solver call.
   std::string SingularReason() const;
 
   SolverRun run_;
   CrossingWatch watch_;
   bool armed_ = false;  // the watch's left end is the current time
+  bool inputs_changed_ = false;  // since the last Advance
+  int last_flag_ = 0;            // of the last IDASolve call that failed; 0: none
   double time_step_ = 0;  // IDACalcIC's first output time is one TimeStep ahead
   // Declared so that IDA's memory is freed first and the context last.
   Context context_;
@@ -320,7 +327,27 @@ double Ida::NextStepSize() const {
   return memory_ && IDAGetCurrentStep(memory_.get(), &step) == IDA_SUCCESS ? step : 0;
 }
 
+// A held input that jumped is a discontinuity the method's history does not
+// know: its error or convergence test then fails however far the step is cut,
+// whereas started afresh at the last point reached (IDAReInit and a
+// consistent start), the step goes on.
 Status Ida::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
+  const bool after_input_change = inputs_changed_;
+  inputs_changed_ = false;
+  Status status = AdvanceOnce(t_end, may_stop_early, report);
+  const bool history_failed = last_flag_ == IDA_ERR_FAIL || last_flag_ == IDA_CONV_FAIL;
+  if (status.ok() || !after_input_change || !history_failed || !(report.time_reached < t_end)) return status;
+  if (Status restarted = Restart(run_.t); !restarted.ok()) return restarted;
+  AdvanceReport retry;
+  status = AdvanceOnce(t_end, may_stop_early, retry);
+  retry.internal_steps += report.internal_steps;
+  retry.rejected_steps += report.rejected_steps + 1;
+  report = std::move(retry);
+  return status;
+}
+
+Status Ida::AdvanceOnce(double t_end, bool may_stop_early, AdvanceReport& report) {
+  last_flag_ = 0;
   void* ida = memory_.get();
   report.crossing_found = false;
   report.crossed.clear();
@@ -354,6 +381,7 @@ Status Ida::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
       [&] { CopyOut(); },
       [&](int flag, double t) {
         if (flag == kWatchFailed) return ModelFailure(Info(), outcome.model_time, outcome.model_status, *component, kWatchRemedy);
+        last_flag_ = flag;
         return SolverFailure(flag, t);
       });
   if (status.ok() && outcome.found) {
