@@ -57,7 +57,7 @@ WordedRefusal WordRefusal(const runtime::Refusal& r) {
     case RefusalKind::SystemHasNoApplications: return Word(DiagnosticId::SystemHasNoApplications);
     case RefusalKind::SystemPeriodNotWholeCycles:
       return Word(DiagnosticId::SystemPeriodNotWholeCycles, r.subject, r.value, r.bound,
-                  r.folder.empty() ? std::string() : " (" + r.folder + " Hz would)");
+                  r.folder.empty() ? std::string() : ": " + r.folder + " Hz");
     case RefusalKind::SystemOutputStepNotWholeSteps:
       return Word(DiagnosticId::SystemOutputStepNotWholeSteps, r.value, r.subject, r.bound);
     case RefusalKind::SystemApplicationTerminates:

@@ -44,8 +44,9 @@ std::int64_t WholeMultiple(double span, double unit) {
 }
 
 // The largest system fs that every application's fs is a whole multiple of,
-// with a few of its whole fractions ("100, 50, 33.3333"); empty when none is
-// found among the first fractions of the first application's fs.
+// with the same whole fractions of it that sema lists ("100, 50, 25, 20 or
+// 10"); empty when none is found among the first fractions of the first
+// application's fs.
 std::string FittingFs(const std::vector<SystemApplicationSetup>& applications) {
   constexpr std::int64_t kFractionsTried = 100000;
   const double first = applications.front().settings.timing.fs;
@@ -55,9 +56,7 @@ std::string FittingFs(const std::vector<SystemApplicationSetup>& applications) {
       return WholeMultiple(a.settings.timing.fs, fs) > 0;
     });
     if (!fits) continue;
-    std::string text = fmt::format("{:g}", fs);
-    for (int fraction = 2; fraction <= 4; ++fraction) text += fmt::format(", {:g}", fs / fraction);
-    return text;
+    return fmt::format("{:g}, {:g}, {:g}, {:g} or {:g}", fs, fs / 2, fs / 4, fs / 5, fs / 10);
   }
   return {};
 }

@@ -295,7 +295,7 @@ TEST(SystemRunner, RefusesAPeriodThatIsNotWholeCycles) {
   ASSERT_TRUE(refusal);
   EXPECT_EQ(refusal->kind, RefusalKind::SystemPeriodNotWholeCycles);
   EXPECT_EQ(refusal->subject, "ctrl");
-  EXPECT_EQ(refusal->folder, "10, 5, 3.33333, 2.5");
+  EXPECT_EQ(refusal->folder, "10, 5, 2.5, 2 or 1");
 }
 
 TEST(SystemRunner, RefusesARankBeyondTheRun) {
