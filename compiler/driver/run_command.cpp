@@ -31,6 +31,7 @@
 #include "runtime/output/csv_writer.h"
 #include "runtime/output/plot_writer.h"
 #include "runtime/output/progress_bar.h"
+#include "runtime/system/mpi_transport.h"
 
 namespace cdpm::driver {
 namespace {
@@ -266,7 +267,12 @@ void InstallRun(CLI::App& app, int& exit_code) {
   AddImportPathOption(*command, options->import_dirs);
   CLI::Option* model = command->add_option("--model", options->model, "the model to run in the default application");
   CLI::Option* app_option = command->add_option("--app", options->app, "the application to run")->excludes(model);
-  command->add_option("--system", options->system, "the system of applications to run")->excludes(model, app_option);
+  // Whether `mpirun -n N cdpm run` can spread a system over ranks, and how to get it when not.
+  const std::string system_help =
+      runtime::MpiBuilt() ? "the system of applications to run (under mpirun, spread over the ranks)"
+                          : "the system of applications to run; to spread it over ranks with mpirun, " +
+                                std::string(runtime::kMpiNotBuilt);
+  command->add_option("--system", options->system, system_help)->excludes(model, app_option);
   command->add_option("--solver", options->solver, "the ODE or DAE algorithm (by its kind), overriding the application's");
   AddSolverTypeOption(*command, options->solver_type);
   // One value per occurrence, so that `--set A=1 FILE` leaves FILE alone.
