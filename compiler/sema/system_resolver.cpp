@@ -200,8 +200,9 @@ class SystemResolver {
   void CheckStepCount() {
     const ir::Application* finest = nullptr;
     for (std::size_t i = 0; i < system_.members.size(); ++i) {
+      if (!member_known_[i]) continue;  // its application is unknown: no index into applications_
       const ir::Application& application = applications_[system_.members[i].application];
-      if (member_known_[i] && (!finest || application.time_step < finest->time_step)) finest = &application;
+      if (!finest || application.time_step < finest->time_step) finest = &application;
     }
     if (!finest || !stop_time_setting_) return;
     const double steps = system_.stop_time / finest->time_step;
