@@ -13,6 +13,7 @@
 #include "compiler/driver/command.h"
 #include "compiler/driver/console.h"
 #include "compiler/link/link_system.h"
+#include "runtime/manager/simulator_manager.h"
 #include "runtime/output/csv_writer.h"
 #include "runtime/output/plot_writer.h"
 #include "runtime/output/progress_bar.h"
@@ -211,8 +212,14 @@ int RunSystem(const RunOptions& options, const Launch& launch, const ir::Program
   plan->settings.interrupt_flag = &g_interrupted;
   plan->settings.interrupt_fd = InterruptDescriptor();
   std::vector<double> cycle_periods;
-  for (const runtime::SystemApplicationSetup& application : plan->applications) {
+  for (std::size_t i = 0; i < plan->applications.size(); ++i) {
+    const runtime::SystemApplicationSetup& application = plan->applications[i];
     cycle_periods.push_back(1.0 / application.settings.timing.fs);
+    if (launch.rank != 0) continue;
+    for (const std::string& note : runtime::SimulatorManager::StartNotes(
+             application.settings, application.components, !application.routes.empty(), plan->adaptive_off_hints[i])) {
+      Report(DiagnosticId::RunStartNote, "application '" + application.name + "': " + note);
+    }
   }
   runtime::SystemRunner runner(*transport);
   if (runtime::MaybeRefusal refusal =

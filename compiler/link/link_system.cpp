@@ -153,6 +153,7 @@ std::optional<SystemPlan> LinkSystem(const ir::Program& program, const ir::Syste
     setup.routes = std::move(linked->routes);
     if (member.rank) setup.rank = static_cast<int>(*member.rank);
     plan.applications.push_back(std::move(setup));
+    plan.adaptive_off_hints.push_back(std::move(linked->adaptive_off_hint));
   }
 
   for (const ir::SystemConnection& connection : system.connections) {

@@ -7,6 +7,7 @@
 // problem a diagnostic. The result is all the SystemRunner needs.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "compiler/diagnostics/diagnostics.h"
@@ -20,6 +21,8 @@ struct SystemPlan {
   runtime::SystemSettings settings;  // the caller adds threads, the interrupt flag and descriptor
   std::vector<runtime::SystemApplicationSetup> applications;
   std::vector<runtime::SystemRoute> routes;
+  // Per application: how to turn its AdaptiveTimeStep off, for the start notes.
+  std::vector<std::string> adaptive_off_hints;
 };
 
 // `request` as the command line gives it: --fs, --stop and --output-step are

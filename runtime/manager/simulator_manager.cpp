@@ -132,25 +132,32 @@ MaybeRefusal SimulatorManager::ChooseSplitter() {
 }
 
 std::vector<std::string> SimulatorManager::StartNotes(const std::string& how_to_turn_adaptive_off) const {
+  std::vector<ComponentSetup> setups;
+  for (const std::unique_ptr<Component>& component : components_) setups.push_back(component->setup);
+  return StartNotes(settings_, setups, !links_.empty(), how_to_turn_adaptive_off);
+}
+
+std::vector<std::string> SimulatorManager::StartNotes(const ManagerSettings& settings,
+                                                      const std::vector<ComponentSetup>& components, bool routed,
+                                                      const std::string& how_to_turn_adaptive_off) {
   std::vector<std::string> notes;
-  if (!settings_.adaptive_time_step) return notes;
-  if (!StretchesSyncSteps()) {
-    for (const std::unique_ptr<Component>& component : components_) {
-      if (component->info->error_estimation) continue;
-      const std::string who = component->setup.name.empty() ? "the model" : "component '" + component->setup.name + "'";
-      notes.push_back("AdaptiveTimeStep has no effect: " + who + " uses " + component->info->name +
-                      ", a fixed-step algorithm, so every sync step stays one TimeStep; choose an adaptive "
-                      "algorithm (such as DormandPrince or CvodeBDF) for steps that stretch");
-      break;
-    }
+  TimeGrid grid;
+  if (!settings.adaptive_time_step || TimeGrid::Make(settings.timing, grid)) return notes;
+  const auto fixed_step = std::find_if(components.begin(), components.end(),
+                                       [](const ComponentSetup& c) { return !c.algorithm->error_estimation; });
+  if (fixed_step != components.end()) {
+    const std::string who = fixed_step->name.empty() ? "the model" : "component '" + fixed_step->name + "'";
+    notes.push_back("AdaptiveTimeStep has no effect: " + who + " uses " + fixed_step->algorithm->name +
+                    ", a fixed-step algorithm, so every sync step stays one TimeStep; choose an adaptive "
+                    "algorithm (such as DormandPrince or CvodeBDF) for steps that stretch");
     return notes;
   }
-  if (!links_.empty()) {
+  if (routed) {
     notes.push_back(fmt::format(
         "AdaptiveTimeStep: routed signals are exchanged at the end of each stretched sync step (up to 1/fs = {:g} s) "
         "instead of every TimeStep = {:g} s, which can change how a closed loop behaves; {} to exchange them every "
         "TimeStep",
-        grid_.cycle_period(), grid_.time_step(), how_to_turn_adaptive_off));
+        grid.cycle_period(), grid.time_step(), how_to_turn_adaptive_off));
   }
   return notes;
 }

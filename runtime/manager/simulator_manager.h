@@ -101,6 +101,11 @@ class SimulatorManager {
   // has no effect, or that exchanges routed signals less often than every
   // TimeStep (`how_to_turn_adaptive_off` completes that note). After Setup.
   std::vector<std::string> StartNotes(const std::string& how_to_turn_adaptive_off) const;
+  // The same notes before Setup, from what Setup would be given (`routed`:
+  // there are routes), for an application run by a SystemRunner on any rank.
+  static std::vector<std::string> StartNotes(const ManagerSettings& settings,
+                                             const std::vector<ComponentSetup>& components, bool routed,
+                                             const std::string& how_to_turn_adaptive_off);
 
   void AddObserver(SimulationObserver& observer) { observers_.push_back(&observer); }
 

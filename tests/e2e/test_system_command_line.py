@@ -33,6 +33,15 @@ system Stops { fs = 10; StopTime = 1; application plant : Plant; application dri
   connect drive.src.v -> plant.lag.u; }
 """
 
+# AdaptiveTimeStep inside members: the start notes an application run gives, per member.
+ADAPTIVE_MEMBERS = """
+model Lag { input u = 0; state y = 0; output o = y; equations { y.ddt = u - y; } }
+application A { TimeStep = 1e-3; fs = 100; AdaptiveTimeStep = true; integrator DormandPrince { }
+  component l : Lag { } component m : Lag { } connect l.o -> m.u; }
+application B { TimeStep = 1e-3; fs = 100; AdaptiveTimeStep = true; component l : Lag { } }
+system S { fs = 100; StopTime = 0.1; application a : A; application b : B; connect a.m.o -> b.l.u; }
+"""
+
 test = Test()
 directory = tempfile.mkdtemp(prefix="cdpm-e2e-systems-")
 two = os.path.join(directory, "two.cdpm")
@@ -73,6 +82,16 @@ test.check_code(test.run("run", two, "--app", "Plant", "--stop", "0.1"), 0, "--a
 usage("--step with a system", SAMPLE_HOLD, "--step", "1e-4", says=["--step", "TimeStep", "'Plant'", "'Controller'"])
 usage("--adaptive with a system", SAMPLE_HOLD, "--adaptive", says=["--adaptive", "AdaptiveTimeStep"])
 usage("--event-rows with a system", SAMPLE_HOLD, "--event-rows", says=["--event-rows", "system"])
+adaptive = os.path.join(directory, "adaptive.cdpm")
+with open(adaptive, "w") as stream:
+    stream.write(ADAPTIVE_MEMBERS)
+run = test.run("run", adaptive)
+if test.check_code(run, 0, "members with AdaptiveTimeStep"):
+    test.check("note: application 'a': AdaptiveTimeStep: routed signals are exchanged at the end of each stretched "
+               "sync step" in run.stderr and "set AdaptiveTimeStep = false in application 'A'" in run.stderr,
+               f"member a's note on its stretched exchange: {run.stderr!r}")
+    test.check("note: application 'b': AdaptiveTimeStep has no effect: component 'l' uses RungeKutta4" in run.stderr,
+               f"member b's note that a fixed-step algorithm does not stretch: {run.stderr!r}")
 terminating = os.path.join(directory, "terminating.cdpm")
 with open(terminating, "w") as stream:
     stream.write(TERMINATING_MEMBER)
