@@ -38,6 +38,7 @@ void ProgressBar::OnStart(const ResultLayout&, double stop_time) {
 
 void ProgressBar::OnCycle(const CycleReport& cycle) {
   for (std::size_t steps : cycle.internal_steps) steps_ += steps;
+  counts_steps_ = counts_steps_ || !cycle.internal_steps.empty();
   if (cycle.wall_clock - last_draw_ >= kRedrawInterval) Draw(cycle.end_time, cycle.wall_clock);
 }
 
@@ -50,8 +51,9 @@ void ProgressBar::Draw(double time, std::chrono::steady_clock::time_point now) {
   const std::string bar = std::string(static_cast<std::size_t>(filled), '#') +
                           std::string(static_cast<std::size_t>(kBarWidth - filled), '.');
   const std::string coloured = colour_ ? "\033[32m" + bar + "\033[0m" : bar;
-  WriteToStderr(fmt::format("\r[{}] {:3.0f}%  t = {:.4g} / {:.4g} s  {:.3g} steps/s\033[K", coloured,
-                            100 * fraction, time, stop_time_, rate));
+  const std::string speed = counts_steps_ ? fmt::format("  {:.3g} steps/s", rate) : "";
+  WriteToStderr(fmt::format("\r[{}] {:3.0f}%  t = {:.4g} / {:.4g} s{}\033[K", coloured, 100 * fraction, time,
+                            stop_time_, speed));
 }
 
 bool ProgressBar::OnEnd(const RunOutcome&) {

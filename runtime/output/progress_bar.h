@@ -29,6 +29,8 @@ class ProgressBar final : public SimulationObserver {
   double stop_time_ = 0;
   bool colour_ = true;
   std::size_t steps_ = 0;
+  // A system's cycles carry no step counts (its applications may run on other ranks): no rate then.
+  bool counts_steps_ = false;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_draw_;
 };
