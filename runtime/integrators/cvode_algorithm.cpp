@@ -155,23 +155,12 @@ double CvodeAlgorithm::NextStepSize() const {
   return memory_ && CVodeGetCurrentStep(memory_.get(), &step) == CV_SUCCESS ? step : 0;
 }
 
-// A held input that jumped is a discontinuity the method's history does not
-// know: its error or convergence test then fails however far the step is cut,
-// whereas started afresh at the last point reached, as SUNDIALS advises at a
-// discontinuity, the step goes on.
+// Restarted afresh where a held input jumped (AdvanceAcrossInputJump).
 Status CvodeAlgorithm::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
-  const bool after_input_change = inputs_changed_;
-  inputs_changed_ = false;
-  Status status = AdvanceOnce(t_end, may_stop_early, report);
-  const bool history_failed = last_flag_ == CV_ERR_FAILURE || last_flag_ == CV_CONV_FAILURE;
-  if (status.ok() || !after_input_change || !history_failed || !(report.time_reached < t_end)) return status;
-  if (Status restarted = Restart(run_.t); !restarted.ok()) return restarted;
-  AdvanceReport retry;
-  status = AdvanceOnce(t_end, may_stop_early, retry);
-  retry.internal_steps += report.internal_steps;
-  retry.rejected_steps += report.rejected_steps + 1;
-  report = std::move(retry);
-  return status;
+  return AdvanceAcrossInputJump(
+      std::exchange(inputs_changed_, false), last_flag_, CV_ERR_FAILURE, CV_CONV_FAILURE, t_end, report,
+      [&](AdvanceReport& attempt) { return AdvanceOnce(t_end, may_stop_early, attempt); },
+      [&] { return Restart(run_.t); });
 }
 
 Status CvodeAlgorithm::AdvanceOnce(double t_end, bool may_stop_early, AdvanceReport& report) {

@@ -327,23 +327,12 @@ double Ida::NextStepSize() const {
   return memory_ && IDAGetCurrentStep(memory_.get(), &step) == IDA_SUCCESS ? step : 0;
 }
 
-// A held input that jumped is a discontinuity the method's history does not
-// know: its error or convergence test then fails however far the step is cut,
-// whereas started afresh at the last point reached (IDAReInit and a
-// consistent start), the step goes on.
+// Restarted afresh where a held input jumped (AdvanceAcrossInputJump).
 Status Ida::Advance(double t_end, bool may_stop_early, AdvanceReport& report) {
-  const bool after_input_change = inputs_changed_;
-  inputs_changed_ = false;
-  Status status = AdvanceOnce(t_end, may_stop_early, report);
-  const bool history_failed = last_flag_ == IDA_ERR_FAIL || last_flag_ == IDA_CONV_FAIL;
-  if (status.ok() || !after_input_change || !history_failed || !(report.time_reached < t_end)) return status;
-  if (Status restarted = Restart(run_.t); !restarted.ok()) return restarted;
-  AdvanceReport retry;
-  status = AdvanceOnce(t_end, may_stop_early, retry);
-  retry.internal_steps += report.internal_steps;
-  retry.rejected_steps += report.rejected_steps + 1;
-  report = std::move(retry);
-  return status;
+  return AdvanceAcrossInputJump(
+      std::exchange(inputs_changed_, false), last_flag_, IDA_ERR_FAIL, IDA_CONV_FAIL, t_end, report,
+      [&](AdvanceReport& attempt) { return AdvanceOnce(t_end, may_stop_early, attempt); },
+      [&] { return Restart(run_.t); });
 }
 
 Status Ida::AdvanceOnce(double t_end, bool may_stop_early, AdvanceReport& report) {

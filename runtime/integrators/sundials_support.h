@@ -14,6 +14,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "runtime/integrators/crossing_watch.h"
@@ -204,6 +205,27 @@ Status AdvanceRun(const AlgorithmInfo& info, const StepCalls& calls, void* memor
   report.time_reached = run.t;
   if (flag < 0) return failure(flag, t_reached);
   return check.status();
+}
+
+// A held input that jumped is a discontinuity the method's history does not
+// know: its error or convergence test then fails however far the step is cut,
+// whereas started afresh at the last point reached, as SUNDIALS advises at a
+// discontinuity, the step goes on. `advance(report)` is one Advance, which
+// leaves the flag of the solver call that failed in `failed_flag`;
+// `restart()` starts the solver afresh at the time reached.
+template <typename AdvanceFn, typename RestartFn>
+Status AdvanceAcrossInputJump(bool inputs_changed, const int& failed_flag, int error_test_flag, int convergence_flag,
+                              double t_end, AdvanceReport& report, AdvanceFn advance, RestartFn restart) {
+  Status status = advance(report);
+  const bool history_failed = failed_flag == error_test_flag || failed_flag == convergence_flag;
+  if (status.ok() || !inputs_changed || !history_failed || !(report.time_reached < t_end)) return status;
+  if (Status restarted = restart(); !restarted.ok()) return restarted;
+  AdvanceReport retry;
+  status = advance(retry);
+  retry.internal_steps += report.internal_steps;
+  retry.rejected_steps += report.rejected_steps + 1;
+  report = std::move(retry);
+  return status;
 }
 
 }  // namespace cdpm::runtime::sundials_support
