@@ -31,6 +31,7 @@
 #include "runtime/output/csv_writer.h"
 #include "runtime/output/plot_writer.h"
 #include "runtime/output/progress_bar.h"
+#include "runtime/output/selected_columns.h"
 #include "runtime/system/mpi_transport.h"
 
 namespace cdpm::driver {
@@ -67,6 +68,8 @@ int ReportOutcome(const runtime::RunOutcome& outcome, const runtime::SimulatorMa
 int Simulate(const RunOptions& options, runtime::SimulatorManager& manager) {
   const std::optional<std::vector<std::size_t>> plot_columns = PlotColumns(options.plot_vars, manager.layout());
   if (!plot_columns) return kExitUsage;
+  std::optional<std::vector<std::size_t>> vars;
+  if (!options.vars.empty() && !(vars = SelectedVars(options.vars, manager.layout()))) return kExitUsage;
   runtime::OutputSink sink;
   if (!options.output.empty()) {
     if (runtime::MaybeRefusal refusal = sink.Open(options.output)) {
@@ -75,7 +78,8 @@ int Simulate(const RunOptions& options, runtime::SimulatorManager& manager) {
     }
   }
   runtime::CsvWriter csv(sink);
-  manager.AddObserver(csv);
+  std::optional<runtime::SelectedColumns> selected;
+  manager.AddObserver(vars ? static_cast<runtime::SimulationObserver&>(selected.emplace(csv, std::move(*vars))) : csv);
   std::optional<runtime::ProgressBar> progress;
   if (runtime::ProgressBar::Wanted()) manager.AddObserver(progress.emplace());
   std::optional<runtime::PlotWriter> plot;
@@ -289,6 +293,8 @@ void InstallRun(CLI::App& app, int& exit_code) {
   command->add_option("--output-step", options->output_step, "interval between result rows, s (default 1/fs)");
   command->add_flag("--event-rows", options->event_rows, "also a row just before and one just after each event, at its time");
   command->add_option("-o", options->output, "results file (default: standard output)");
+  command->add_option("--vars", options->vars,
+                      "the result columns to write, comma-separated; '*' stands for any text (T[*], pend.*)");
   command->add_flag("--split-results", options->split_results,
                     "a system: one results file per application, -o FILE with its name before the extension");
   command->add_option("--threads", options->threads, "a system: the most applications advanced at once (default: all)");

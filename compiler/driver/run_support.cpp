@@ -13,6 +13,7 @@
 #include "compiler/driver/command.h"
 #include "compiler/driver/console.h"
 #include "compiler/sema/suggest.h"
+#include "runtime/output/selected_columns.h"
 
 namespace cdpm::driver {
 namespace {
@@ -98,6 +99,35 @@ std::optional<std::vector<std::size_t>> PlotColumns(const std::string& list, con
       return std::nullopt;
     }
     columns.push_back(static_cast<std::size_t>(found - layout.names.begin()));
+  }
+  return columns;
+}
+
+std::optional<std::vector<std::size_t>> SelectedVars(const std::string& list, const runtime::ResultLayout& layout) {
+  std::vector<std::size_t> columns;
+  std::vector<bool> taken(layout.names.size(), false);
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    std::size_t comma = list.find(',', start);
+    if (comma == std::string::npos) comma = list.size();
+    const std::string entry = list.substr(start, comma - start);
+    start = comma + 1;
+    if (entry.empty()) continue;
+    const bool pattern = entry.find('*') != std::string::npos;
+    bool matched = false;
+    for (std::size_t i = 0; i < layout.names.size(); ++i) {
+      if (pattern ? !runtime::MatchesColumnPattern(entry, layout.names[i]) : layout.names[i] != entry) continue;
+      matched = true;
+      if (!taken[i]) columns.push_back(i);
+      taken[i] = true;
+    }
+    if (matched) continue;
+    if (pattern) {
+      Report(DiagnosticId::VarsPatternUnmatched, entry);
+    } else {
+      Report(DiagnosticId::VarsUnknown, entry, sema::SuggestionSuffix(entry, layout.names));
+    }
+    return std::nullopt;
   }
   return columns;
 }

@@ -40,6 +40,7 @@ struct RunOptions {
   bool realtime = false;
   std::string plot;
   std::string plot_vars;
+  std::string vars;  // --vars: the result columns to write; empty: all
 };
 
 // The signal that interrupted the run, 0 until one does; then the descriptor
@@ -63,6 +64,11 @@ class SignalHandlers {
 
 // The layout columns `--plot-vars` names; all when empty.
 std::optional<std::vector<std::size_t>> PlotColumns(const std::string& list, const runtime::ResultLayout& layout);
+
+// The layout columns `--vars` names, in the order given: each a column's
+// name or a pattern whose '*' stands for any text (`T[*]`), a column at most
+// once; none after reporting a name or pattern that matches nothing.
+std::optional<std::vector<std::size_t>> SelectedVars(const std::string& list, const runtime::ResultLayout& layout);
 
 // The files a run writes must not be ones it reads (the model file, one of its
 // imports) or each other; checked after loading, before anything is written.

@@ -17,6 +17,7 @@
 #include "runtime/output/csv_writer.h"
 #include "runtime/output/plot_writer.h"
 #include "runtime/output/progress_bar.h"
+#include "runtime/output/selected_columns.h"
 #include "runtime/system/mpi_transport.h"
 #include "runtime/system/system_runner.h"
 #include "runtime/system/transport.h"
@@ -116,11 +117,18 @@ int ReportSystemOutcome(const runtime::SystemOutcome& result, const runtime::Sys
 class SystemOutputs {
  public:
   // False after reporting a refusal.
-  bool Open(const RunOptions& options, const ir::System& system, runtime::SystemRunner& runner) {
+  // `vars`: the combined columns to write; none: all.
+  bool Open(const RunOptions& options, const ir::System& system, runtime::SystemRunner& runner,
+            std::optional<std::vector<std::size_t>> vars) {
     if (!options.split_results) {
       runtime::OutputSink& sink = sinks_.emplace_back(std::make_unique<runtime::OutputSink>()).operator*();
       if (!options.output.empty() && !Refused(sink.Open(options.output))) return false;
-      runner.AddObserver(*writers_.emplace_back(std::make_unique<runtime::CsvWriter>(sink)));
+      runtime::CsvWriter& csv = *writers_.emplace_back(std::make_unique<runtime::CsvWriter>(sink));
+      if (vars) {
+        runner.AddObserver(selected_.emplace(csv, std::move(*vars)));
+      } else {
+        runner.AddObserver(csv);
+      }
     } else {
       for (std::size_t i = 0; i < system.members.size(); ++i) {
         runtime::OutputSink& sink = *sinks_.emplace_back(std::make_unique<runtime::OutputSink>());
@@ -139,6 +147,7 @@ class SystemOutputs {
 
   std::vector<std::unique_ptr<runtime::OutputSink>> sinks_;
   std::vector<std::unique_ptr<runtime::CsvWriter>> writers_;
+  std::optional<runtime::SelectedColumns> selected_;
 };
 
 // What can be checked before linking: the options a system does not take.
@@ -149,6 +158,10 @@ bool CheckSystemOptions(const RunOptions& options, const ir::System& system, Dia
   }
   if (options.split_results && !options.plot.empty()) {
     Report(DiagnosticId::PlotWithSplitResults);
+    return false;
+  }
+  if (options.split_results && !options.vars.empty()) {
+    Report(DiagnosticId::VarsWithSplitResults);
     return false;
   }
   if (!options.split_results) return true;
@@ -237,7 +250,9 @@ int RunSystem(const RunOptions& options, const Launch& launch, const ir::Program
     return kExitUsage;
   };
   if (transport->rank() == 0) {
-    if (!outputs.Open(options, system, runner)) return give_up();
+    std::optional<std::vector<std::size_t>> vars;
+    if (!options.vars.empty() && !(vars = SelectedVars(options.vars, runner.layout()))) return give_up();
+    if (!outputs.Open(options, system, runner, std::move(vars))) return give_up();
     if (runtime::ProgressBar::Wanted()) {
       if (options.split_results) {
         runner.AddApplicationObserver(0, progress.emplace());
