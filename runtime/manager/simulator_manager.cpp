@@ -232,13 +232,8 @@ MaybeRefusal SimulatorManager::AddRoute(const Route& route) {
   }
   Component& from = *components_[route.from_component];
   Component& to = *components_[route.to_component];
-  const CompiledModel& source_model = *from.setup.model;
-  const bool from_output = route.source == ResultColumn::Source::Output;
-  const bool from_input = route.source == ResultColumn::Source::Input;
-  const std::size_t source_size = from_output  ? source_model.output_count
-                                  : from_input ? source_model.input_count
-                                               : source_model.unknown_count;
-  if (route.from_index >= source_size || route.input >= to.setup.model->input_count) {
+  const double* source = SourceValue(from, route.source, route.from_index);
+  if (source == nullptr || route.input >= to.setup.model->input_count) {
     return Refusal{.kind = RefusalKind::RouteOutOfRange, .subject = from.setup.name, .object = to.setup.name};
   }
   for (const Link& link : links_) {
@@ -247,12 +242,20 @@ MaybeRefusal SimulatorManager::AddRoute(const Route& route) {
                      .subject = Prefixed(to.setup.name, to.setup.model->input_names[route.input])};
     }
   }
-  const double* source = from_output  ? &from.instance->out[route.from_index]
-                         : from_input ? &from.instance->u[route.from_index]
-                                      : &from.instance->y[route.from_index];
-  from.outputs_routed = from.outputs_routed || from_output;
+  from.outputs_routed = from.outputs_routed || route.source == ResultColumn::Source::Output;
   links_.push_back({source, &to.instance->u[route.input], &to});
   return {};
+}
+
+const double* SimulatorManager::SourceValue(Component& component, ResultColumn::Source source, std::uint32_t index) {
+  if (index >= component.setup.model->SourceCount(source)) return nullptr;
+  ModelInstance& instance = *component.instance;
+  switch (source) {
+    case ResultColumn::Source::Output: return &instance.out[index];
+    case ResultColumn::Source::Input: return &instance.u[index];
+    case ResultColumn::Source::Unknown: return &instance.y[index];
+  }
+  return nullptr;
 }
 
 void SimulatorManager::BuildLayout() {
@@ -593,13 +596,15 @@ bool SimulatorManager::UpdateOutputs(double t, bool for_row, RunOutcome& outcome
 }
 
 void SimulatorManager::Exchange() {
-  for (const Link& link : links_) {
-    if (*link.destination != *link.source) {
-      *link.destination = *link.source;
-      link.receiver->outputs_current = false;
-      link.receiver->integrator->InputsChanged();
-    }
-  }
+  for (const Link& link : links_) Deliver(*link.receiver, *link.destination, *link.source);
+}
+
+bool SimulatorManager::Deliver(Component& receiver, double& input, double value) {
+  if (input == value) return false;
+  input = value;
+  receiver.outputs_current = false;
+  receiver.integrator->InputsChanged();
+  return true;
 }
 
 bool SimulatorManager::Record(double t, RunOutcome& outcome) {
@@ -748,27 +753,15 @@ bool SimulatorManager::AdvanceTo(double time, RunOutcome& outcome) {
 const double* SimulatorManager::RoutedSource(std::size_t component, ResultColumn::Source source, std::uint32_t index) {
   if (component >= components_.size()) return nullptr;
   Component& from = *components_[component];
-  const CompiledModel& model = *from.setup.model;
-  switch (source) {
-    case ResultColumn::Source::Output:
-      if (index >= model.output_count) return nullptr;
-      from.outputs_routed = true;
-      return &from.instance->out[index];
-    case ResultColumn::Source::Input: return index < model.input_count ? &from.instance->u[index] : nullptr;
-    case ResultColumn::Source::Unknown: return index < model.unknown_count ? &from.instance->y[index] : nullptr;
-  }
-  return nullptr;
+  const double* value = SourceValue(from, source, index);
+  if (value != nullptr && source == ResultColumn::Source::Output) from.outputs_routed = true;
+  return value;
 }
 
 void SimulatorManager::SetInput(std::size_t component, std::uint32_t input, double value) {
   Component& to = *components_[component];
   CDPM_CHECK(input < to.setup.model->input_count, "an input set from outside is out of range");
-  double& destination = to.instance->u[input];
-  if (destination == value) return;
-  destination = value;
-  to.outputs_current = false;
-  to.integrator->InputsChanged();
-  inputs_set_ = true;
+  if (Deliver(to, to.instance->u[input], value)) inputs_set_ = true;
 }
 
 std::vector<std::string> SimulatorManager::ColumnNames(const std::vector<ComponentSetup>& components) {

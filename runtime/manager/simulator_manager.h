@@ -185,6 +185,11 @@ class SimulatorManager {
   bool AdvanceSplit(double t, double target, bool may_stop_early, double& reached, RunOutcome& outcome);
   bool UpdateOutputs(double t, bool for_row, RunOutcome& outcome);
   void Exchange();
+  // Sets a receiver's input to `value`; when that changes it, the receiver's
+  // outputs are stale and its integrator is told. True when it changed.
+  static bool Deliver(Component& receiver, double& input, double value);
+  // Where `component`'s value of `source` number `index` lives; nullptr when out of range.
+  static const double* SourceValue(Component& component, ResultColumn::Source source, std::uint32_t index);
   bool Record(double t, RunOutcome& outcome);
   // The first AdvanceTo: the row at 0, and the sync steps' counters.
   bool StartSteps(RunOutcome& outcome);

@@ -172,6 +172,15 @@ struct CompiledModel {
   // u positions of the discrete variables (changed only by events), in declaration order.
   std::vector<std::uint32_t> discrete_inputs;
   bool has_events() const { return !crossings.empty() || !when_clauses.empty(); }
+  // How many values of `source` a column or a route may index: unknowns, outputs or inputs.
+  std::size_t SourceCount(ResultColumn::Source source) const {
+    switch (source) {
+      case ResultColumn::Source::Unknown: return unknown_count;
+      case ResultColumn::Source::Output: return output_count;
+      case ResultColumn::Source::Input: return input_count;
+    }
+    return 0;
+  }
 
   std::shared_ptr<const void> code_owner;  // keeps generated code alive as long as the model
 };

@@ -179,9 +179,7 @@ MaybeRefusal SystemRunner::State::Validate(const std::vector<SystemRoute>& syste
       return out_of_range;
     }
     const CompiledModel& source = *from.components[r.route.from_component].model;
-    const std::size_t source_size = r.route.source == ResultColumn::Source::Output  ? source.output_count
-                                    : r.route.source == ResultColumn::Source::Input ? source.input_count
-                                                                                     : source.unknown_count;
+    const std::size_t source_size = source.SourceCount(r.route.source);
     const ComponentSetup& receiver = to.components[r.route.to_component];
     if (r.route.from_index >= source_size || r.route.input >= receiver.model->input_count) return out_of_range;
     if (!destinations.insert({r.to_application, r.route.to_component, r.route.input}).second) {
