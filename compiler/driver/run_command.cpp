@@ -43,25 +43,7 @@ int ReportOutcome(const runtime::RunOutcome& outcome, const runtime::SimulatorMa
   if (statistics.realtime && statistics.not_realtime_cycles > 0) {
     Report(DiagnosticId::NotRealTime, statistics.not_realtime_cycles, statistics.cycles, manager.grid().cycle_period());
   }
-  switch (outcome.end) {
-    case runtime::RunEnd::Completed:
-      if (outcome.terminated) Report(DiagnosticId::RunTerminated, runtime::TerminationText(*outcome.terminated));
-      return kExitSuccess;
-    case runtime::RunEnd::SolverFailed:
-      Report(DiagnosticId::SolverFailed, runtime::FailureMessage(outcome.failure));
-      if (!outcome.failure.remedy.empty()) Report(DiagnosticId::SolverFailureRemedy, outcome.failure.remedy);
-      return kExitSolverFailed;
-    case runtime::RunEnd::Interrupted:
-    {
-      const int signal = outcome.signal > 0 ? outcome.signal : SIGINT;
-      Report(DiagnosticId::RunInterrupted, sigabbrev_np(signal), outcome.time_reached);
-      return kExitSignalBase + signal;
-    }
-    case runtime::RunEnd::OutputFailed:
-      Report(DiagnosticId::OutputRefused, outcome.output_error);
-      return kExitUsage;
-  }
-  return kExitUsage;
+  return ReportRunEnd(outcome, "", true, false);
 }
 
 // The signal handlers are installed before it is called (RunCommand).

@@ -6,13 +6,18 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
+
+#include <fmt/format.h>
 
 #include "compiler/diagnostics/render.h"
 #include "compiler/driver/command.h"
 #include "compiler/driver/console.h"
 #include "compiler/sema/suggest.h"
+#include "runtime/output/csv_writer.h"
 #include "runtime/output/selected_columns.h"
 
 namespace cdpm::driver {
@@ -84,15 +89,26 @@ SignalHandlers::~SignalHandlers() {
   }
 }
 
-std::optional<std::vector<std::size_t>> PlotColumns(const std::string& list, const runtime::ResultLayout& layout) {
-  std::vector<std::size_t> columns;
+namespace {
+
+// The entries of a comma-separated option, empty ones left out.
+std::vector<std::string> ListEntries(const std::string& list) {
+  std::vector<std::string> entries;
   std::size_t start = 0;
   while (start < list.size()) {
     std::size_t comma = list.find(',', start);
     if (comma == std::string::npos) comma = list.size();
-    const std::string name = list.substr(start, comma - start);
+    if (comma > start) entries.push_back(list.substr(start, comma - start));
     start = comma + 1;
-    if (name.empty()) continue;
+  }
+  return entries;
+}
+
+}  // namespace
+
+std::optional<std::vector<std::size_t>> PlotColumns(const std::string& list, const runtime::ResultLayout& layout) {
+  std::vector<std::size_t> columns;
+  for (const std::string& name : ListEntries(list)) {
     auto found = std::find(layout.names.begin(), layout.names.end(), name);
     if (found == layout.names.end()) {
       Report(DiagnosticId::PlotVarsUnknown, name, sema::SuggestionSuffix(name, layout.names));
@@ -106,13 +122,7 @@ std::optional<std::vector<std::size_t>> PlotColumns(const std::string& list, con
 std::optional<std::vector<std::size_t>> SelectedVars(const std::string& list, const runtime::ResultLayout& layout) {
   std::vector<std::size_t> columns;
   std::vector<bool> taken(layout.names.size(), false);
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    std::size_t comma = list.find(',', start);
-    if (comma == std::string::npos) comma = list.size();
-    const std::string entry = list.substr(start, comma - start);
-    start = comma + 1;
-    if (entry.empty()) continue;
+  for (const std::string& entry : ListEntries(list)) {
     const bool pattern = entry.find('*') != std::string::npos;
     bool matched = false;
     for (std::size_t i = 0; i < layout.names.size(); ++i) {
@@ -130,6 +140,39 @@ std::optional<std::vector<std::size_t>> SelectedVars(const std::string& list, co
     return std::nullopt;
   }
   return columns;
+}
+
+int ReportRunEnd(const runtime::RunOutcome& outcome, const std::string& culprit, bool speaks, bool signal_fails) {
+  switch (outcome.end) {
+    case runtime::RunEnd::Completed:
+      if (speaks && outcome.terminated) {
+        Report(DiagnosticId::RunTerminated, culprit + runtime::TerminationText(*outcome.terminated));
+      }
+      return kExitSuccess;
+    case runtime::RunEnd::SolverFailed:
+      if (speaks) {
+        Report(DiagnosticId::SolverFailed, culprit + runtime::FailureMessage(outcome.failure));
+        if (!outcome.failure.remedy.empty()) Report(DiagnosticId::SolverFailureRemedy, outcome.failure.remedy);
+      }
+      return kExitSolverFailed;
+    case runtime::RunEnd::Interrupted:
+    {
+      const int signal = outcome.signal > 0 ? outcome.signal : SIGINT;
+      if (!signal_fails) {
+        if (speaks) Report(DiagnosticId::RunInterrupted, sigabbrev_np(signal), outcome.time_reached);
+        return kExitSignalBase + signal;
+      }
+      if (speaks) {
+        Report(DiagnosticId::SolverFailed,
+               fmt::format("{}interrupted by SIG{} at t = {:.10g}", culprit, sigabbrev_np(signal), outcome.time_reached));
+      }
+      return kExitSolverFailed;
+    }
+    case runtime::RunEnd::OutputFailed:
+      if (speaks) Report(DiagnosticId::OutputRefused, outcome.output_error);
+      return kExitUsage;
+  }
+  return kExitUsage;
 }
 
 bool CheckOutputsAreNotInputs(const std::vector<std::pair<std::string, std::string>>& outputs,

@@ -70,6 +70,13 @@ std::optional<std::vector<std::size_t>> PlotColumns(const std::string& list, con
 // once; none after reporting a name or pattern that matches nothing.
 std::optional<std::vector<std::size_t>> SelectedVars(const std::string& list, const runtime::ResultLayout& layout);
 
+// How a run ended, as an exit code and, when `speaks`, a message; a failure
+// or termination is told with `culprit` before it ("application 'plant',
+// component 'motor': "; empty for a single application). With
+// `signal_fails` (a system over MPI ranks) a signal fails the applications of
+// the rank it reached: exit 3, not 128 + N.
+int ReportRunEnd(const runtime::RunOutcome& outcome, const std::string& culprit, bool speaks, bool signal_fails);
+
 // The files a run writes must not be ones it reads (the model file, one of its
 // imports) or each other; checked after loading, before anything is written.
 // `outputs` holds (option, path) pairs.

@@ -80,37 +80,8 @@ int ReportSystemOutcome(const runtime::SystemOutcome& result, const runtime::Sys
         system.periods, system.exchanges, system.exchange_seconds, system.MeanExchangeSeconds(),
         system.max_exchange_seconds);
   }
-  switch (outcome.end) {
-    case runtime::RunEnd::Completed:
-      if (speaks && outcome.terminated) {
-        Report(DiagnosticId::RunTerminated, Culprit(result) + ": " + runtime::TerminationText(*outcome.terminated));
-      }
-      return kExitSuccess;
-    case runtime::RunEnd::SolverFailed:
-      if (speaks) {
-        Report(DiagnosticId::SolverFailed, Culprit(result) + ": " + runtime::FailureMessage(outcome.failure));
-        if (!outcome.failure.remedy.empty()) Report(DiagnosticId::SolverFailureRemedy, outcome.failure.remedy);
-      }
-      return kExitSolverFailed;
-    case runtime::RunEnd::Interrupted:
-    {
-      const int signal = outcome.signal > 0 ? outcome.signal : SIGINT;
-      if (!launch.mpirun) {
-        if (speaks) Report(DiagnosticId::RunInterrupted, sigabbrev_np(signal), outcome.time_reached);
-        return kExitSignalBase + signal;
-      }
-      // Over ranks a signal fails the applications of the rank it reached.
-      if (speaks) {
-        Report(DiagnosticId::SolverFailed, fmt::format("{}: interrupted by SIG{} at t = {:.10g}", Culprit(result),
-                                                       sigabbrev_np(signal), outcome.time_reached));
-      }
-      return kExitSolverFailed;
-    }
-    case runtime::RunEnd::OutputFailed:
-      if (speaks) Report(DiagnosticId::OutputRefused, outcome.output_error);
-      return kExitUsage;
-  }
-  return kExitUsage;
+  // Over ranks a signal fails the applications of the rank it reached.
+  return ReportRunEnd(outcome, Culprit(result) + ": ", speaks, launch.mpirun);
 }
 
 // The results files of a system, opened on rank 0; the CSV writers observe the runner.
